@@ -1,0 +1,186 @@
+/*---------------------------------------------------------------------------*\
+  sprayGranuleFoam: drying of a single droplet of ceramic suspension
+  Copyright (C) 2026 sprayGranuleFoam developers
+  License: GNU General Public License v3 or later (see LICENSE)
+
+Class
+    Foam::contactLaws::contactGeometry
+    Foam::contactLaws::contactForce
+    Foam::contactLaws::contactParameters
+
+Description
+    The data passed into and out of the pure contact laws of section 2.2 of
+        \verbatim
+        Breinlinger, Hashibon, Kraft (2015).
+        Simulation of the spray drying of single granules: the correlation
+        between the porosity of the granules and the ceramic suspension
+        properties. J. Am. Ceram. Soc. 98(6), 1778-1786.
+        \endverbatim
+    in the spirit of LIGGGHTS' SurfacesIntersectData / ForceData: the
+    geometry is computed once per contact by the caller (the pair model or a
+    unit test) and every law reads it; the result is one struct.
+
+    Conventions (paper-notes.md, errata of section 2.2):
+    - n is the unit vector from particle j to particle i, so a positive
+      normal force pushes i away from j;
+    - h = r_i + r_j - |x_i - x_j| is the overlap, positive in contact;
+    - vRel is the velocity of i's surface relative to j's surface at the
+      contact point, rotation included.
+
+    No mesh, no cloud: only OpenFOAM's scalar and vector types, so the same
+    code runs in the pair model and in the GoogleTest programs.
+
+SourceFiles
+    (header only)
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef contactLaws_contactData_H
+#define contactLaws_contactData_H
+
+#include "scalar.H"
+#include "vector.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace contactLaws
+{
+
+/*---------------------------------------------------------------------------*\
+                       Struct contactGeometry Declaration
+\*---------------------------------------------------------------------------*/
+
+struct contactGeometry
+{
+    //- Unit normal from j to i [-]
+    vector n;
+
+    //- Overlap h = r_i + r_j - |x_i - x_j| [m]
+    scalar h;
+
+    //- Radius of particle i [m]
+    scalar rI;
+
+    //- Radius of particle j [m]
+    scalar rJ;
+
+    //- Centre distance |x_i - x_j| [m]
+    scalar d;
+
+    //- Effective radius r_i r_j/(r_i + r_j) [m]
+    scalar rBar;
+
+    //- Relative velocity of i's surface against j's at the contact [m/s]
+    vector vRel;
+};
+
+
+/*---------------------------------------------------------------------------*\
+                      Struct contactParameters Declaration
+\*---------------------------------------------------------------------------*/
+
+struct contactParameters
+{
+    //- Effective modulus Ebar = E/(1 - nu^2) of eq. 7 [Pa]
+    scalar Ebar;
+
+    //- Normal damping coefficient gamma of eq. 8 [Pa s]
+    scalar gamma;
+
+    //- Tangential stiffness kappa of eq. 10 [N/m]
+    scalar kappa;
+
+    //- Friction coefficient mu of eq. 10 [-]
+    scalar mu;
+
+    //- Effective cohesion omega_eff of eqs. 9, 15-16 [N/m^2]
+    scalar omega;
+};
+
+
+/*---------------------------------------------------------------------------*\
+                        Struct contactForce Declaration
+\*---------------------------------------------------------------------------*/
+
+struct contactForce
+{
+    //- Elastic Hertz force on i, eq. 7 [N]
+    vector Fe;
+
+    //- Viscous damping force on i, eq. 8 [N]
+    vector Fv;
+
+    //- Cohesion force on i, eq. 9 [N]
+    vector Fc;
+
+    //- Tangential (friction) force on i, eq. 10 [N]
+    vector Ft;
+
+    //- True when the tangential spring was truncated (sliding)
+    bool sliding;
+
+    //- The total force on particle i (j gets minus this) [N]
+    vector total() const
+    {
+        return Fe + Fv + Fc + Ft;
+    }
+
+    //- The normal part (elastic, damping, cohesion) [N]
+    vector normal() const
+    {
+        return Fe + Fv + Fc;
+    }
+};
+
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+//- Contact geometry of two spheres from their centres, radii, velocities and
+//  angular velocities. The caller checks h > 0 before using the laws.
+inline contactGeometry makeContactGeometry
+(
+    const vector& xI,
+    const vector& xJ,
+    const scalar rI,
+    const scalar rJ,
+    const vector& vI,
+    const vector& vJ,
+    const vector& omegaI,
+    const vector& omegaJ
+)
+{
+    contactGeometry g;
+
+    const vector xIJ(xI - xJ);
+    g.d = mag(xIJ);
+
+    // VSMALL keeps coincident centres finite; such a pair has no defined
+    // normal and the resulting force direction is arbitrary but bounded
+    g.n = xIJ/(g.d + VSMALL);
+    g.rI = rI;
+    g.rJ = rJ;
+    g.h = rI + rJ - g.d;
+    g.rBar = rI*rJ/(rI + rJ);
+
+    // Contact point seen from i is x_i - r_i n, from j is x_j + r_j n, so
+    // the surface velocities differ by (v_i - v_j) - (r_i w_i + r_j w_j) x n.
+    // Written as one sum so that swapping i and j gives exactly -vRel: the
+    // pair model relies on that for referred (other-processor) particles.
+    g.vRel = (vI - vJ) - ((rI*omegaI + rJ*omegaJ) ^ g.n);
+
+    return g;
+}
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace contactLaws
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
