@@ -26,6 +26,9 @@ Description
     - h = r_i + r_j - |x_i - x_j| is the overlap, positive in contact;
     - vRel is the velocity of i's surface relative to j's surface at the
       contact point, rotation included.
+    A wall is body j with an infinite radius and mass: rBar = r_i, the
+    circle is the disc cut by the plane, and d is the centre's distance
+    from the wall.
 
     No mesh, no cloud: only OpenFOAM's scalar and vector types, so the same
     code runs in the pair model and in the GoogleTest programs.
@@ -40,6 +43,7 @@ SourceFiles
 
 #include "scalar.H"
 #include "vector.H"
+#include "intersectionArea.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -71,6 +75,9 @@ struct contactGeometry
 
     //- Effective radius r_i r_j/(r_i + r_j) [m]
     scalar rBar;
+
+    //- Area of the intersection circle (eq. 9) [m^2]
+    scalar area;
 
     //- Relative velocity of i's surface against j's at the contact [m/s]
     vector vRel;
@@ -169,6 +176,35 @@ inline contactGeometry makeContactGeometry
     // Written as one sum so that swapping i and j gives exactly -vRel: the
     // pair model relies on that for referred (other-processor) particles.
     g.vRel = (vI - vJ) - ((rI*omegaI + rJ*omegaJ) ^ g.n);
+    g.area = intersectionArea(rI, rJ, g.d);
+
+    return g;
+}
+
+
+//- Contact geometry of a sphere and a wall from the sphere's centre, the
+//  nearest wall point, and the wall's velocity there
+inline contactGeometry makeWallContactGeometry
+(
+    const vector& xI,
+    const vector& site,
+    const scalar rI,
+    const vector& vI,
+    const vector& omegaI,
+    const vector& Uwall
+)
+{
+    contactGeometry g;
+
+    const vector xIW(xI - site);
+    g.d = mag(xIW);
+    g.n = xIW/(g.d + VSMALL);
+    g.rI = rI;
+    g.rJ = VGREAT;
+    g.h = rI - g.d;
+    g.rBar = rI;
+    g.vRel = (vI - Uwall) - ((rI*omegaI) ^ g.n);
+    g.area = wallIntersectionArea(rI, g.d);
 
     return g;
 }

@@ -1,0 +1,51 @@
+/*---------------------------------------------------------------------------*\
+  sprayGranuleFoam: drying of a single droplet of ceramic suspension
+  Copyright (C) 2026 sprayGranuleFoam developers
+  License: GNU General Public License v3 or later (see LICENSE)
+
+Function
+    Foam::parcelAlpha
+
+Description
+    The liquid fraction alpha a parcel carries, for the effective cohesion
+    of eqs. 15-16 (alpha = 1 in the liquid). Parcel types with an alpha()
+    member (SprayGranuleParcel) return it; the stock colliding parcel
+    carries none and counts as dry (alpha = 0, so omega_eff = omegaDry),
+    which is the right value for the verification cases in a gas.
+
+SourceFiles
+    (header only)
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef parcelAlpha_H
+#define parcelAlpha_H
+
+#include "basicKinematicCollidingParcel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- The alpha a parcel carries
+template<class ParcelType>
+inline scalar parcelAlpha(const ParcelType& p)
+{
+    return p.alpha();
+}
+
+
+//- The stock parcel carries no alpha: dry
+inline scalar parcelAlpha(const basicKinematicCollidingParcel&)
+{
+    return 0;
+}
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

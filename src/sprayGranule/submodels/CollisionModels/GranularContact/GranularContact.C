@@ -1,0 +1,122 @@
+/*---------------------------------------------------------------------------*\
+  sprayGranuleFoam: drying of a single droplet of ceramic suspension
+  Copyright (C) 2026 sprayGranuleFoam developers
+  License: GNU General Public License v3 or later (see LICENSE)
+
+\*---------------------------------------------------------------------------*/
+
+#include "GranularContact.H"
+#include "cloudExtremes.H"
+#include "parcelAlpha.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::GranularContact<CloudType>::GranularContact
+(
+    const dictionary& dict,
+    CloudType& cloud
+)
+:
+    PairModel<CloudType>(dict, cloud, typeName),
+    coeffs_(this->coeffDict())
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+bool Foam::GranularContact<CloudType>::controlsTimestep() const
+{
+    return true;
+}
+
+
+template<class CloudType>
+Foam::label Foam::GranularContact<CloudType>::nSubCycles() const
+{
+    const cloudExtremes ext(this->owner());
+
+    if (!ext.any)
+    {
+        return 1;
+    }
+
+    // Smallest pair of the smallest particles: m* = m/2, rBar = r/2; the
+    // worst relative speed is twice the largest surface speed
+    return coeffs_.nSubCycles
+    (
+        typeName,
+        this->owner().time().deltaTValue(),
+        0.5*ext.mMin,
+        0.5*ext.rMin,
+        2*ext.vMax,
+        ext.rMin,
+        ext.rhoMax
+    );
+}
+
+
+template<class CloudType>
+void Foam::GranularContact<CloudType>::evaluatePair
+(
+    typename CloudType::parcelType& pA,
+    typename CloudType::parcelType& pB
+) const
+{
+    const contactLaws::contactGeometry g = contactLaws::makeContactGeometry
+    (
+        pA.position(),
+        pB.position(),
+        0.5*pA.d(),
+        0.5*pB.d(),
+        pA.U(),
+        pB.U(),
+        pA.omega(),
+        pB.omega()
+    );
+
+    if (g.h <= 0)
+    {
+        // Not touching: leaving the records unaccessed lets PairCollision
+        // drop them, so the history restarts at the next contact
+        return;
+    }
+
+    vector& xiAB =
+        pA.collisionRecords().matchPairRecord
+        (
+            pB.origProc(),
+            pB.origId()
+        ).collisionData();
+
+    const contactLaws::contactForce cf = contactLaws::granularContact
+    (
+        g,
+        coeffs_.parameters(parcelAlpha(pA), parcelAlpha(pB)),
+        this->owner().mesh().time().deltaTValue(),
+        xiAB
+    );
+
+    // B's record must be taken after A's reference is used: matchPairRecord
+    // may append to B's list (not A's), so xiAB stays valid
+    pB.collisionRecords().matchPairRecord
+    (
+        pA.origProc(),
+        pA.origId()
+    ).collisionData() = -xiAB;
+
+    const scalar c = this->forceCoeff(pA, pB);
+    const vector F(c*cf.total());
+    const vector Ft(c*cf.Ft);
+
+    pA.f() += F;
+    pB.f() -= F;
+
+    // Both contact arms point from the centre to the contact plane
+    pA.torque() += (-g.rI*g.n) ^ Ft;
+    pB.torque() += (-g.rJ*g.n) ^ Ft;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,20 @@
+/*---------------------------------------------------------------------------*\
+  sprayGranuleFoam: drying of a single droplet of ceramic suspension
+  Copyright (C) 2026 sprayGranuleFoam developers
+  License: GNU General Public License v3 or later (see LICENSE)
+
+Description
+    Registers the wall model NoWall for the project's cloud type
+    (clouds/sprayGranuleCloud.H). The WallModel selection table itself
+    comes with the cloud type.
+
+\*---------------------------------------------------------------------------*/
+
+#include "sprayGranuleCloud.H"
+#include "NoWall.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+makeWallModelType(NoWall, sprayGranuleCloud);
+
+// ************************************************************************* //

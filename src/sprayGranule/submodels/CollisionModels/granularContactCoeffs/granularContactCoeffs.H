@@ -1,0 +1,198 @@
+/*---------------------------------------------------------------------------*\
+  sprayGranuleFoam: drying of a single droplet of ceramic suspension
+  Copyright (C) 2026 sprayGranuleFoam developers
+  License: GNU General Public License v3 or later (see LICENSE)
+
+Class
+    Foam::granularContactCoeffs
+
+Description
+    The checked coefficients of the contact law of section 2.2 (eqs. 7-10)
+    and 15-16 of Breinlinger et al. (2015), shared by the pair model
+    granularContact and the wall model granularWall, and the time scales
+    from which both choose the collision sub-cycles.
+
+    Every keyword is mandatory except collisionResolutionSteps; a missing
+    keyword or a value out of range is a FatalIOError naming the keyword, the
+    dictionary's file and the rule. omegaWet > omegaDry is allowed with a
+    warning (the paper always keeps omega_i <= omega_o).
+
+    Sub-cycles: the collision step is t/collisionResolutionSteps with t the
+    Hertz contact time (hertzNormal.H) of the smallest pair (m* = m_min/2,
+    rBar = r_min/2; the wall: m* = m_min, rBar = r_min) at the impact speed
+        v = max(v_max, v_coh),
+    v_max the largest relative surface speed (translation and rotation) in
+    the cloud and v_coh = sqrt(2 W/m*) the speed a pair at rest reaches
+    falling into the cohesive well, of depth W = (pi/5) omega rBar h_eq^2
+    with h_eq = (3 pi omega sqrt(rBar)/Ebar)^2 (small-overlap form of the
+    balance (2/3) Ebar sqrt(rBar) h^{3/2} = omega A(h)). Without v_coh a
+    cohesive packing at rest would get a single sub-cycle and explode.
+
+Usage
+    \verbatim
+    granularContactCoeffs
+    {
+        E           1e7;    // Young's modulus [Pa]
+        nu          0.3;    // Poisson's ratio [-]
+        gamma       0.3;    // normal damping, eq. 8 [Pa s]
+        kappa       1e3;    // tangential stiffness, eq. 10 [N/m]
+        mu          2;      // friction coefficient, eq. 10 [-]
+        omegaWet    20e3;   // omega_i, cohesion in the liquid [N/m^2]
+        omegaDry    150e3;  // omega_o, cohesion outside [N/m^2]
+        collisionResolutionSteps 50; // steps per contact time (optional)
+    }
+    \endverbatim
+
+    \table
+        Property    | Description                          | Required | Default
+        E           | Young's modulus [Pa], E > 0              | yes |
+        nu          | Poisson's ratio, -1 < nu < 0.5           | yes |
+        gamma       | damping of eq. 8 [Pa s], >= 0            | yes |
+        kappa       | tangential stiffness of eq. 10 [N/m], >= 0 | yes |
+        mu          | friction coefficient, >= 0               | yes |
+        omegaWet    | wet cohesion omega_i [N/m^2], >= 0       | yes |
+        omegaDry    | dry cohesion omega_o [N/m^2], >= 0       | yes |
+        collisionResolutionSteps | steps per contact, >= 1     | no  | 50
+    \endtable
+
+SourceFiles
+    granularContactCoeffs.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef granularContactCoeffs_H
+#define granularContactCoeffs_H
+
+#include "dictionary.H"
+#include "granularContactLaw.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                    Class granularContactCoeffs Declaration
+\*---------------------------------------------------------------------------*/
+
+class granularContactCoeffs
+{
+    // Private data
+
+        //- Young's modulus [Pa]
+        scalar E_;
+
+        //- Poisson's ratio [-]
+        scalar nu_;
+
+        //- Damping coefficient of eq. 8 [Pa s]
+        scalar gamma_;
+
+        //- Tangential stiffness of eq. 10 [N/m]
+        scalar kappa_;
+
+        //- Friction coefficient [-]
+        scalar mu_;
+
+        //- Wet cohesion omega_i [N/m^2]
+        scalar omegaWet_;
+
+        //- Dry cohesion omega_o [N/m^2]
+        scalar omegaDry_;
+
+        //- Collision steps per contact time [-]
+        scalar collisionResolutionSteps_;
+
+        //- Sub-cycles printed last (to print only changes)
+        mutable label nSubCyclesOld_;
+
+
+public:
+
+    //- Fewer steps per contact than this under-resolve the contact
+    static const scalar minResolutionSteps;
+
+
+    // Constructors
+
+        //- Read and check from the model's Coeffs dictionary
+        explicit granularContactCoeffs(const dictionary& coeffDict);
+
+
+    // Access
+
+        scalar E() const
+        {
+            return E_;
+        }
+
+        scalar nu() const
+        {
+            return nu_;
+        }
+
+        scalar omegaWet() const
+        {
+            return omegaWet_;
+        }
+
+        scalar omegaDry() const
+        {
+            return omegaDry_;
+        }
+
+        scalar collisionResolutionSteps() const
+        {
+            return collisionResolutionSteps_;
+        }
+
+        //- Ebar = E/(1 - nu^2) of eq. 7 [Pa]
+        scalar Ebar() const
+        {
+            return contactLaws::effectiveModulus(E_, nu_);
+        }
+
+
+    // Evaluation
+
+        //- The law's parameters for a contact with mean liquid fraction
+        //  of the two particles alphaI, alphaJ (eqs. 15-16)
+        contactLaws::contactParameters parameters
+        (
+            const scalar alphaI,
+            const scalar alphaJ
+        ) const;
+
+        //- Speed a pair at rest gains in the cohesive well [m/s]
+        scalar cohesiveSpeed(const scalar mStar, const scalar rBar) const;
+
+        //- Collision sub-cycles for the fluid step deltaT, printed when
+        //  they change. All arguments are global (reduced) values.
+        //  \param who     the model's name for the message
+        //  \param mStar   smallest effective mass [kg]
+        //  \param rBar    smallest effective radius [m]
+        //  \param vMax    largest relative surface speed [m/s]
+        //  \param rMin    smallest radius [m] (Rayleigh time)
+        //  \param rhoMax  largest density [kg/m^3] (Rayleigh time)
+        label nSubCycles
+        (
+            const word& who,
+            const scalar deltaT,
+            const scalar mStar,
+            const scalar rBar,
+            const scalar vMax,
+            const scalar rMin,
+            const scalar rhoMax
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
