@@ -1,0 +1,39 @@
+// Momentum: interFoam's, plus the cloud's source (eq. 11): the implicit part
+// (drag) in the matrix, the explicit part as the force density cloudForce,
+// which also enters the face fluxes of pEqn.H like gravity and surface
+// tension so that the pressure equation balances it.
+MRF.correctBoundaryVelocity(U);
+
+fvVectorMatrix UEqn
+(
+    fvm::ddt(rho, U) + fvm::div(rhoPhi, U)
+  + MRF.DDt(rho, U)
+  + turbulence->divDevRhoReff(rho, U)
+ ==
+    fvOptions(rho, U)
+  + cloudSU()
+);
+
+UEqn.relax();
+
+fvOptions.constrain(UEqn);
+
+if (pimple.momentumPredictor())
+{
+    solve
+    (
+        UEqn
+     ==
+        fvc::reconstruct
+        (
+            (
+                mixture.surfaceTensionForce()
+              - ghf*fvc::snGrad(rho)
+              - fvc::snGrad(p_rgh)
+            ) * mesh.magSf()
+        )
+      + cloudForce
+    );
+
+    fvOptions.correct(U);
+}

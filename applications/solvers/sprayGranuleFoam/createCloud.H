@@ -1,0 +1,63 @@
+// The DEM cloud is optional: a case without constant/kinematicCloudProperties
+// runs as plain VoF and pays nothing for the lagrangian machinery.
+
+// Persistent dynamic viscosity for the cloud (the mixture keeps none)
+volScalarField mu
+(
+    IOobject
+    (
+        "mu",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE
+    ),
+    mixture.mu()
+);
+
+const word cloudName
+(
+    runTime.controlDict().getOrDefault<word>("cloudName", "kinematicCloud")
+);
+
+autoPtr<sprayGranuleCloud> cloudPtr;
+
+if
+(
+    IOobject
+    (
+        cloudName + "Properties",
+        runTime.constant(),
+        mesh,
+        IOobject::MUST_READ
+    ).typeHeaderOk<IOdictionary>(true)
+)
+{
+    Info<< "Constructing DEM cloud " << cloudName << endl;
+    cloudPtr.reset(new sprayGranuleCloud(cloudName, rho, U, mu, g));
+}
+else
+{
+    Info<< "No constant/" << cloudName << "Properties: running without a"
+        << " DEM cloud" << endl;
+}
+
+// Explicit part of the cloud's momentum source, a force density [N/m^3]:
+// eq. 11, the sum of the coupling forces' reactions in a cell over its volume
+volVectorField cloudForce
+(
+    IOobject
+    (
+        "cloudForce",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        cloudPtr.valid() ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+    ),
+    mesh,
+    dimensionedVector(dimForce/dimVolume, Zero),
+    extrapolatedCalculatedFvPatchVectorField::typeName
+);
+
+// Implicit part of the cloud's momentum source (zero without a cloud)
+tmp<fvVectorMatrix> cloudSU(new fvVectorMatrix(U, dimForce));

@@ -1,0 +1,5 @@
+// Evaporation rate from the current interface, once per time step
+if (evaporation->active())
+{
+    evaporation->correct();
+}

@@ -1,0 +1,129 @@
+/*---------------------------------------------------------------------------*\
+  sprayGranuleFoam: drying of a single droplet of ceramic suspension
+  Copyright (C) 2026 sprayGranuleFoam developers
+  License: GNU General Public License v3 or later (see LICENSE)
+
+Application
+    sprayGranuleFoam
+
+Description
+    Drying of a droplet of ceramic suspension (Breinlinger, Hashibon, Kraft,
+    J. Am. Ceram. Soc. 98 (2015) 1778): two incompressible phases with VoF
+    interface capturing and CSF surface tension (interFoam's PISO loop), the
+    evaporation source of eq. 5 in the alpha equation, and a colliding DEM
+    cloud whose coupling forces act back on the momentum equation as cell
+    averages (eq. 11).
+
+    One time step:
+    1. time-step control (Courant, interface Courant, capillary waves,
+       evaporating interface speed);
+    2. the cloud: parcels take alpha at their position, then DEM sub-cycles
+       with the contact law and the coupling forces;
+    3. alpha with the evaporation source (MULES, bounded), mixture update;
+    4. PISO: momentum with surface tension and the cloud's source, pressure.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "CMULES.H"
+#include "EulerDdtScheme.H"
+#include "localEulerDdtScheme.H"
+#include "CrankNicolsonDdtScheme.H"
+#include "subCycle.H"
+#include "immiscibleIncompressibleTwoPhaseMixture.H"
+#include "turbulentTransportModel.H"
+#include "pimpleControl.H"
+#include "fvOptions.H"
+#include "sprayGranuleCloud.H"
+#include "evaporationModel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Drying of a droplet of ceramic suspension: VoF two-phase flow with"
+        " an evaporation source, coupled to a colliding DEM cloud"
+        " (Breinlinger et al. 2015)."
+    );
+
+    #include "postProcess.H"
+
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createControl.H"
+    #include "createTimeControls.H"
+    #include "initContinuityErrs.H"
+    #include "createFields.H"
+    #include "createAlphaFluxes.H"
+    #include "createEvaporation.H"
+    #include "createCloud.H"
+    #include "createTimeStepLimits.H"
+
+    turbulence->validate();
+
+    if (!LTS)
+    {
+        #include "CourantNo.H"
+        #include "setInitialDeltaT.H"
+    }
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        #include "readTimeControls.H"
+        #include "CourantNo.H"
+        #include "alphaCourantNo.H"
+        #include "setDeltaT.H"
+
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        #include "evolveCloud.H"
+        #include "evaporationCorrect.H"
+
+        while (pimple.loop())
+        {
+            #include "alphaControls.H"
+            #include "alphaEqnSubCycle.H"
+
+            mixture.correct();
+            mu = mixture.mu();
+
+            if (pimple.frozenFlow())
+            {
+                continue;
+            }
+
+            #include "UEqn.H"
+
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+
+            if (pimple.turbCorr())
+            {
+                turbulence->correct();
+            }
+        }
+
+        #include "evaporationReport.H"
+
+        runTime.write();
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //
