@@ -11,16 +11,26 @@ Description
     library registers for. One place to change it: the solver, the pair
     model, the capillary force and the cloud functions all use this name.
 
+    It is basicSprayGranuleCloud: the stock colliding kinematic cloud whose
+    parcels carry the liquid fraction alpha (SprayGranuleParcel), so that
+    every contact, also across processors, knows both particles' alpha for
+    the effective cohesion of eqs. 15-16. SPRAYGRANULE_PARCEL_ALPHA tells
+    the solver that setParcelAlpha (declared here too) exists.
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef sprayGranuleCloud_H
 #define sprayGranuleCloud_H
 
-#include "basicKinematicCollidingCloud.H"
+#include "basicSprayGranuleCloud.H"
 
 namespace Foam
 {
-    typedef basicKinematicCollidingCloud sprayGranuleCloud;
+    typedef basicSprayGranuleCloud sprayGranuleCloud;
 }
+
+#define SPRAYGRANULE_PARCEL_ALPHA
+
+#include "setParcelAlpha.H"
 
 #endif

@@ -47,6 +47,7 @@ Foam::label Foam::GranularContact<CloudType>::nSubCycles() const
     return coeffs_.nSubCycles
     (
         typeName,
+        this->owner().time().value(),
         this->owner().time().deltaTValue(),
         0.5*ext.mMin,
         0.5*ext.rMin,

@@ -111,6 +111,7 @@ Foam::label Foam::GranularWall<CloudType>::nSubCycles() const
     return coeffs_.nSubCycles
     (
         typeName,
+        this->owner().time().value(),
         this->owner().time().deltaTValue(),
         ext.mMin,
         ext.rMin,

@@ -42,7 +42,9 @@ Foam::granularContactCoeffs::granularContactCoeffs(const dictionary& dict)
             "collisionResolutionSteps >= 1 (steps per Hertz contact time)"
         )
     ),
-    nSubCyclesOld_(-1)
+    nSubCyclesOld_(-1),
+    vRef_(0),
+    tRef_(-GREAT)
 {
     if (omegaWet_ > omegaDry_)
     {
@@ -101,6 +103,7 @@ Foam::scalar Foam::granularContactCoeffs::cohesiveSpeed
 Foam::label Foam::granularContactCoeffs::nSubCycles
 (
     const word& who,
+    const scalar time,
     const scalar deltaT,
     const scalar mStar,
     const scalar rBar,
@@ -109,8 +112,21 @@ Foam::label Foam::granularContactCoeffs::nSubCycles
     const scalar rhoMax
 ) const
 {
+    // Forget the remembered impact speed once any contact started at it
+    // is over (two contact times)
+    if
+    (
+        vMax >= vRef_
+     || time - tRef_
+      > 2*contactLaws::hertzContactTime(mStar, rBar, Ebar(), vRef_)
+    )
+    {
+        vRef_ = vMax;
+        tRef_ = time;
+    }
+
     const scalar vCoh = cohesiveSpeed(mStar, rBar);
-    const scalar v = max(vMax, vCoh);
+    const scalar v = max(vRef_, vCoh);
 
     if (v < VSMALL)
     {
@@ -127,7 +143,7 @@ Foam::label Foam::granularContactCoeffs::nSubCycles
         const scalar tR = contactLaws::rayleighTime(rMin, rhoMax, E_, nu_);
 
         Info<< who << ": Hertz contact time " << tc << " s at v = " << v
-            << " m/s (v_max " << vMax << ", v_cohesive " << vCoh
+            << " m/s (v_max " << vRef_ << ", v_cohesive " << vCoh
             << "), Rayleigh time " << tR << " s" << nl
             << "    nSubCycles = " << n << ", collision step " << deltaT/n
             << " s = t_c/" << tc*n/deltaT << endl;

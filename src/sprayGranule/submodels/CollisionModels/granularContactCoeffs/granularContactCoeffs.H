@@ -22,7 +22,9 @@ Description
     rBar = r_min/2; the wall: m* = m_min, rBar = r_min) at the impact speed
         v = max(v_max, v_coh),
     v_max the largest relative surface speed (translation and rotation) in
-    the cloud and v_coh = sqrt(2 W/m*) the speed a pair at rest reaches
+    the cloud, remembered for two contact times (a pair slows down during
+    its contact, but the contact keeps the duration of its impact speed),
+    and v_coh = sqrt(2 W/m*) the speed a pair at rest reaches
     falling into the cohesive well, of depth W = (pi/5) omega rBar h_eq^2
     with h_eq = (3 pi omega sqrt(rBar)/Ebar)^2 (small-overlap form of the
     balance (2/3) Ebar sqrt(rBar) h^{3/2} = omega A(h)). Without v_coh a
@@ -106,6 +108,12 @@ class granularContactCoeffs
         //- Sub-cycles printed last (to print only changes)
         mutable label nSubCyclesOld_;
 
+        //- Impact speed remembered for the sub-cycle choice [m/s]
+        mutable scalar vRef_;
+
+        //- Time at which vRef_ was set [s]
+        mutable scalar tRef_;
+
 
 public:
 
@@ -169,6 +177,7 @@ public:
         //- Collision sub-cycles for the fluid step deltaT, printed when
         //  they change. All arguments are global (reduced) values.
         //  \param who     the model's name for the message
+        //  \param time    the current time [s]
         //  \param mStar   smallest effective mass [kg]
         //  \param rBar    smallest effective radius [m]
         //  \param vMax    largest relative surface speed [m/s]
@@ -177,6 +186,7 @@ public:
         label nSubCycles
         (
             const word& who,
+            const scalar time,
             const scalar deltaT,
             const scalar mStar,
             const scalar rBar,
