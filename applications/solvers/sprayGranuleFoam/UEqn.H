@@ -27,7 +27,7 @@ if (pimple.momentumPredictor())
         fvc::reconstruct
         (
             (
-                mixture.surfaceTensionForce()
+                surfaceTensionForce
               - ghf*fvc::snGrad(rho)
               - fvc::snGrad(p_rgh)
             ) * mesh.magSf()

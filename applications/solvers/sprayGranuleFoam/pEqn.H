@@ -22,7 +22,7 @@
     surfaceScalarField phig
     (
         (
-            mixture.surfaceTensionForce()
+            surfaceTensionForce
           - ghf*fvc::snGrad(rho)
         )*rAUf*mesh.magSf()
       + fvc::flux(rAU*cloudForce)

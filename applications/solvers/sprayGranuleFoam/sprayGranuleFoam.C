@@ -36,6 +36,7 @@ Description
 #include "fvOptions.H"
 #include "sprayGranuleCloud.H"
 #include "evaporationModel.H"
+#include "interfaceCurvature.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -62,6 +63,7 @@ int main(int argc, char *argv[])
     #include "createEvaporation.H"
     #include "createCloud.H"
     #include "createTimeStepLimits.H"
+    #include "createSurfaceTension.H"
 
     turbulence->validate();
 
@@ -99,6 +101,8 @@ int main(int argc, char *argv[])
             {
                 continue;
             }
+
+            #include "surfaceTensionForce.H"
 
             #include "UEqn.H"
 

@@ -7,6 +7,7 @@
 #include "diffusionControlled.H"
 #include "addToRunTimeSelectionTable.H"
 #include "checkedRead.H"
+#include "interfaceCurvature.H"
 #include "fvc.H"
 #include "surfaceInterpolate.H"
 #include "mathematicalConstants.H"
@@ -162,29 +163,7 @@ Foam::evaporationModels::diffusionControlled::curvature() const
         );
     }
 
-    volScalarField alphaS("alphaSmoothed", alpha1_);
-    for (label i = 0; i < nCurvatureSmoothing_; ++i)
-    {
-        alphaS = fvc::average(fvc::interpolate(alphaS));
-        alphaS.correctBoundaryConditions();
-    }
-
-    const surfaceVectorField gradAlphaf(fvc::interpolate(fvc::grad(alphaS)));
-
-    // The same stabilisation as interfaceProperties
-    const dimensionedScalar deltaN
-    (
-        "deltaN",
-        dimless/dimLength,
-        1e-8/cbrt(average(mesh.V()).value())
-    );
-
-    const surfaceScalarField nHatf
-    (
-        (gradAlphaf/(mag(gradAlphaf) + deltaN)) & mesh.Sf()
-    );
-
-    return tmp<volScalarField>::New("kappa", -fvc::div(nHatf));
+    return sprayGranule::smoothedCurvature(alpha1_, nCurvatureSmoothing_);
 }
 
 

@@ -19,14 +19,9 @@ Description
         R^2 = R0^2 - 2 D (c_f - c_inf) t/rho_l.
 
     Numerics (each measured in validation/d2Law):
-    - Curvature. On a sharp VoF interface, -div(n) (interfaceProperties' K)
-      averages only 0.78 of 2/R over the interface, and refining does not
-      help (the same at 20, 30 and 45 cells per mm): the error comes from
-      the step profile being one cell wide at every resolution. By default
-      kappa is taken from alpha smoothed by nCurvatureSmoothing passes of
-      the cell-face-cell filter (Lafaurie et al. 1994), which widens the
-      profile over a few cells; measured mean kappa*R/2 at 2/4/8/12 passes:
-      0.91/0.94/0.97/0.98, again at every resolution tried.
+    - Curvature. From alpha smoothed nCurvatureSmoothing times
+      (sprayGranule::smoothedCurvature, see interfaceCurvature.H): the sharp
+      interface's -div(n) is ~20 % low at every resolution.
     - Conservative source. The paper's rate density is integrated over the
       whole domain, Q = sum(alphaDotEv V), because |grad(alpha)| is spread
       beyond the interface cells. This total is then removed only from

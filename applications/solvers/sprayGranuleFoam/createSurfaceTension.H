@@ -1,0 +1,38 @@
+// Surface tension (CSF). transportProperties' optional 'curvatureSmoothing N'
+// takes the curvature from alpha smoothed N times (interfaceCurvature.H):
+// interFoam's own curvature (N = 0) is ~20 % low on a sharp interface at
+// every resolution, and so is its Laplace jump. Needs a constant sigma.
+const label curvatureSmoothing
+(
+    mixture.getOrDefault<label>("curvatureSmoothing", 0)
+);
+if (curvatureSmoothing < 0 || curvatureSmoothing > 20)
+{
+    FatalIOErrorInFunction(mixture)
+        << "Entry 'curvatureSmoothing' = " << curvatureSmoothing
+        << " in dictionary " << mixture.name() << " is out of range" << nl
+        << "    Required: 0 <= curvatureSmoothing <= 20"
+        << exit(FatalIOError);
+}
+if (curvatureSmoothing > 0 && mixture.isDict("sigma"))
+{
+    FatalIOErrorInFunction(mixture)
+        << "Entry 'curvatureSmoothing' needs a constant 'sigma' in "
+        << mixture.name() << exit(FatalIOError);
+}
+const dimensionedScalar sigmaConst
+(
+    curvatureSmoothing > 0
+  ? dimensionedScalar("sigma", dimensionSet(1, 0, -2, 0, 0), mixture)
+  : dimensionedScalar("sigma", dimensionSet(1, 0, -2, 0, 0), Zero)
+);
+Info<< "Surface tension curvature: "
+    << (curvatureSmoothing > 0 ? "alpha smoothed " : "interfaceProperties (")
+    << (curvatureSmoothing > 0 ? Foam::name(curvatureSmoothing) + " times" : "interFoam's)")
+    << endl;
+
+surfaceScalarField surfaceTensionForce
+(
+    IOobject("surfaceTensionForce", runTime.timeName(), mesh),
+    mixture.surfaceTensionForce()
+);
