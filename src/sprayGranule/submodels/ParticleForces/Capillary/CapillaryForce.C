@@ -11,6 +11,18 @@
 #include "fvcGrad.H"
 #include "IOdictionary.H"
 #include "unitConversion.H"
+#include "volPointInterpolation.H"
+
+// * * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * //
+
+template<class CloudType>
+const Foam::Enum<typename Foam::CapillaryForce<CloudType>::gradientMethod>
+Foam::CapillaryForce<CloudType>::gradientMethodNames
+({
+    { gradientMethod::consistent, "consistent" },
+    { gradientMethod::interpolated, "interpolated" },
+});
+
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -33,11 +45,13 @@ const Foam::volScalarField& Foam::CapillaryForce<CloudType>::alpha() const
         return *ptr;
     }
 
-    // No solver owns it: a frozen interface read once (kinematic-only runs)
+    // No solver owns it: a frozen interface read once from the start time
+    // (kinematic-only runs; by the first evolve() the time has moved on)
+    const Time& runTime = mesh.time();
     IOobject io
     (
         alphaName_,
-        mesh.time().timeName(),
+        runTime.timeName(runTime.startTime().value()),
         mesh,
         IOobject::MUST_READ,
         IOobject::NO_WRITE
@@ -55,7 +69,7 @@ const Foam::volScalarField& Foam::CapillaryForce<CloudType>::alpha() const
     }
 
     Info<< "    capillary: reading the frozen field " << alphaName_
-        << " from time " << mesh.time().timeName() << endl;
+        << " from time " << io.instance() << endl;
 
     volScalarField* alphaPtr = new volScalarField(io, mesh);
     alphaPtr->store();
@@ -175,6 +189,15 @@ Foam::CapillaryForce<CloudType>::CapillaryForce
     ),
     theta_(readTheta()),
     sigma_(readSigma()),
+    gradient_
+    (
+        gradientMethodNames.getOrDefault
+        (
+            "gradient",
+            this->coeffs(),
+            gradientMethod::consistent
+        )
+    ),
     interpolationScheme_
     (
         this->coeffs().template lookupOrDefault<word>
@@ -183,6 +206,8 @@ Foam::CapillaryForce<CloudType>::CapillaryForce
             "cellPoint"
         )
     ),
+    alphaPtr_(nullptr),
+    alphaPointPtr_(nullptr),
     alphaInterpPtr_(nullptr),
     gradAlphaInterpPtr_(nullptr)
 {
@@ -205,7 +230,8 @@ Foam::CapillaryForce<CloudType>::CapillaryForce
 
     Info<< "    capillary force (eq. 14): alpha " << alphaName_
         << ", theta " << radToDeg(theta_) << " deg, sigma " << sigma_
-        << " N/m, equilibrium depth r cos(theta) = "
+        << " N/m, gradient " << gradientMethodNames[gradient_]
+        << ", equilibrium depth r cos(theta) = "
         << std::cos(theta_) << " r" << endl;
 }
 
@@ -217,7 +243,10 @@ Foam::CapillaryForce<CloudType>::CapillaryForce(const CapillaryForce& cf)
     alphaName_(cf.alphaName_),
     theta_(cf.theta_),
     sigma_(cf.sigma_),
+    gradient_(cf.gradient_),
     interpolationScheme_(cf.interpolationScheme_),
+    alphaPtr_(nullptr),
+    alphaPointPtr_(nullptr),
     alphaInterpPtr_(nullptr),
     gradAlphaInterpPtr_(nullptr)
 {}
@@ -234,6 +263,18 @@ void Foam::CapillaryForce<CloudType>::cacheFields(const bool store)
     if (store)
     {
         const volScalarField& alpha = this->alpha();
+        alphaPtr_ = &alpha;
+
+        if (gradient_ == gradientMethod::consistent)
+        {
+            // The point values cellPoint interpolates between; alpha
+            // changes every time step, so rebuild them every time
+            alphaPointPtr_.reset
+            (
+                volPointInterpolation::New(mesh).interpolate(alpha).ptr()
+            );
+            return;
+        }
 
         volVectorField* gradPtr =
             mesh.template getObjectPtr<volVectorField>(gName);
@@ -247,8 +288,6 @@ void Foam::CapillaryForce<CloudType>::cacheFields(const bool store)
             gradPtr->store();
         }
 
-        // cellPoint builds its point field on construction: rebuild the
-        // interpolators every time step, alpha changes
         alphaInterpPtr_.reset
         (
             interpolation<scalar>::New(interpolationScheme_, alpha).ptr()
@@ -260,6 +299,8 @@ void Foam::CapillaryForce<CloudType>::cacheFields(const bool store)
     }
     else
     {
+        alphaPtr_ = nullptr;
+        alphaPointPtr_.clear();
         alphaInterpPtr_.clear();
         gradAlphaInterpPtr_.clear();
 
@@ -270,6 +311,71 @@ void Foam::CapillaryForce<CloudType>::cacheFields(const bool store)
             gradPtr->checkOut();
         }
     }
+}
+
+
+template<class CloudType>
+void Foam::CapillaryForce<CloudType>::alphaAndGradient
+(
+    const typename CloudType::parcelType& p,
+    scalar& alphaP,
+    vector& gradAlphaP
+) const
+{
+    const barycentric& w = p.coordinates();
+    const tetIndices tetIs = p.currentTetIndices();
+
+    if (gradient_ == gradientMethod::interpolated)
+    {
+        alphaP = alphaInterpPtr_().interpolate(w, tetIs);
+        gradAlphaP = gradAlphaInterpPtr_().interpolate(w, tetIs);
+        return;
+    }
+
+    // cellPoint's linear alpha in the tet (cell centre a, face points
+    // b, c, d) and its gradient: (b-a, c-a, d-a) grad = (fb-fa, fc-fa, fd-fa)
+    const fvMesh& mesh = this->mesh();
+    const triFace tri(tetIs.faceTriIs(mesh));
+    const pointScalarField& alphaPoint = alphaPointPtr_();
+
+    const scalar fa = (*alphaPtr_)[tetIs.cell()];
+    const scalar fb = alphaPoint[tri[0]];
+    const scalar fc = alphaPoint[tri[1]];
+    const scalar fd = alphaPoint[tri[2]];
+
+    alphaP = fa*w[0] + fb*w[1] + fc*w[2] + fd*w[3];
+
+    const tetPointRef tet(tetIs.tet(mesh));
+    const tensor edges(tet.b() - tet.a(), tet.c() - tet.a(), tet.d() - tet.a());
+
+    // A flat (degenerate) tet has no gradient: no force rather than noise
+    const scalar scale = magSqr(tet.b() - tet.a());
+    if (mag(det(edges)) > 1e-9*scale*Foam::sqrt(scale))
+    {
+        gradAlphaP = inv(edges) & vector(fb - fa, fc - fa, fd - fa);
+    }
+    else
+    {
+        gradAlphaP = Zero;
+    }
+}
+
+
+template<class CloudType>
+Foam::scalar Foam::CapillaryForce<CloudType>::depth
+(
+    const typename CloudType::parcelType& p,
+    vector& nHat
+) const
+{
+    scalar alphaP = 0;
+    vector gradAlphaP = Zero;
+    alphaAndGradient(p, alphaP, gradAlphaP);
+
+    const scalar magGradAlphaP = mag(gradAlphaP);
+    nHat = (magGradAlphaP > VSMALL ? gradAlphaP/magGradAlphaP : Zero);
+
+    return contactLaws::capillaryDepth(alphaP, magGradAlphaP);
 }
 
 
@@ -286,23 +392,14 @@ Foam::forceSuSp Foam::CapillaryForce<CloudType>::calcCoupled
 {
     forceSuSp value(Zero);
 
-    const barycentric& coords = p.coordinates();
-    const tetIndices tetIs = p.currentTetIndices();
-
-    const scalar alphaP = alphaInterpPtr_().interpolate(coords, tetIs);
-    const vector gradAlphaP = gradAlphaInterpPtr_().interpolate(coords, tetIs);
-    const scalar magGradAlphaP = mag(gradAlphaP);
-
+    vector nHat;
     const scalar r = 0.5*p.d();
-    const scalar d = contactLaws::capillaryDepth(alphaP, magGradAlphaP);
+    const scalar d = depth(p, nHat);
 
     // A finite depth within the particle implies |grad alpha| > 0
     if (contactLaws::capillaryCuts(r, d))
     {
-        value.Su() = contactLaws::capillaryForce
-        (
-            r, sigma_, theta_, d, gradAlphaP/magGradAlphaP
-        );
+        value.Su() = contactLaws::capillaryForce(r, sigma_, theta_, d, nHat);
     }
 
     return value;

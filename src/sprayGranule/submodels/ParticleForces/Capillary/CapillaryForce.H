@@ -69,8 +69,21 @@ Usage
         alpha       | name of the liquid volume fraction field | no  | alpha.water
         theta       | contact angle Theta, 0 < theta < 180 [deg] | yes |
         sigma       | surface tension, > 0 [N/m]               | no  | sigma of transportProperties
-        interpolationScheme | interpolation of alpha, grad(alpha) | no | cellPoint
+        gradient    | consistent or interpolated (see below) | no | consistent
+        interpolationScheme | interpolation of alpha, grad(alpha) when interpolated | no | cellPoint
     \endtable
+
+    gradient:
+    - consistent: alpha is the cellPoint interpolant (tet-linear between
+      the cell centre and the point values) and grad(alpha) its exact
+      gradient in the particle's tet, so that d is the distance to where
+      that same linear alpha reaches 0.5;
+    - interpolated: fvc::grad(alpha) (stored as
+      capillaryForce:grad.<alpha>) interpolated like alpha. The point
+      values of the gradient average the peaked gradient of neighbouring
+      cells, so |grad alpha| comes out too small away from the cell
+      centres and the depth up to 30-50 % too large (measured in
+      validation/capillaryForce); kept for comparison.
 
     sigma, when not given here, is the constant \c sigma entry of the
     registered IOdictionary \c transportProperties (the interFoam mixture),
@@ -87,6 +100,8 @@ SourceFiles
 #include "ParticleForce.H"
 #include "interpolation.H"
 #include "volFields.H"
+#include "pointFields.H"
+#include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -102,6 +117,21 @@ class CapillaryForce
 :
     public ParticleForce<CloudType>
 {
+public:
+
+    //- How grad(alpha) at the particle is obtained
+    enum class gradientMethod
+    {
+        consistent,     //!< gradient of the cellPoint alpha in the tet
+        interpolated    //!< fvc::grad(alpha), interpolated like alpha
+    };
+
+    //- Names of gradientMethod
+    static const Enum<gradientMethod> gradientMethodNames;
+
+
+private:
+
     // Private data
 
         //- Name of the liquid volume fraction field [-]
@@ -113,10 +143,19 @@ class CapillaryForce
         //- Surface tension [N/m]
         const scalar sigma_;
 
-        //- Interpolation scheme for alpha and grad(alpha)
+        //- How grad(alpha) at the particle is obtained
+        const gradientMethod gradient_;
+
+        //- Interpolation scheme for alpha and grad(alpha) (interpolated)
         const word interpolationScheme_;
 
-        //- Interpolator of alpha at the particle centre
+        //- The alpha field while cached
+        const volScalarField* alphaPtr_;
+
+        //- alpha at the mesh points, as cellPoint has it (consistent)
+        autoPtr<pointScalarField> alphaPointPtr_;
+
+        //- Interpolator of alpha at the particle centre (interpolated)
         autoPtr<interpolation<scalar>> alphaInterpPtr_;
 
         //- Interpolator of grad(alpha) at the particle centre [1/m]
@@ -139,6 +178,14 @@ class CapillaryForce
 
         //- sigma from the coefficients, else from transportProperties
         scalar readSigma() const;
+
+        //- alpha [-] and grad(alpha) [1/m] at the particle centre
+        void alphaAndGradient
+        (
+            const typename CloudType::parcelType& p,
+            scalar& alphaP,
+            vector& gradAlphaP
+        ) const;
 
 
 public:
@@ -192,6 +239,15 @@ public:
 
 
         // Evaluation
+
+            //- Depth d of the particle centre below the liquid surface and
+            //  the unit normal into the liquid (zero without a gradient);
+            //  valid between cacheFields(true) and cacheFields(false) [m]
+            scalar depth
+            (
+                const typename CloudType::parcelType& p,
+                vector& nHat
+            ) const;
 
             //- Build grad(alpha) and the interpolators (store = true), or
             //  release them (store = false)

@@ -1,0 +1,286 @@
+#!/usr/bin/env python3
+"""Capillary force (eq. 14) validation: metrics, results.csv, plots, PASS/FAIL.
+
+Reads the manifest written by Allrun/Alltest, one run per line:
+    kind dir profile dxOverR thetaDeg frac gradient deltaT runtime_s
+(kind = probe | settle) and each run's out.csv from capillaryForceDriver.
+
+Probe (a force on a particle held at depth d, the real ParticleForce through
+OpenFOAM's interpolation, against eq. 14 at the true depth); per run, over
+the 5 lateral positions in the cell:
+  depthErr      max |d_est - d|/r over |d| <= r (d_est: what the force sees)
+  FmaxErr       |max_d F - pi r sigma (1 + cos Theta)| / that maximum
+  FmaxDepthErr  |argmax_d F + r sin(Theta/2)| / r
+  eqErr         |zero of F - r cos Theta| / r (static equilibrium)
+Settle (one particle released at -0.8 r, Stokes drag, frozen surface):
+  eqDepthErr    |final depth - r cos Theta| / r
+  tSettle       time to stay within 0.01 r of the final depth, in units of the
+                relaxation time tau = 6 pi mu r/(2 pi sigma) = 3 mu r/sigma
+
+Usage: capillaryAnalysis.py MANIFEST [--csv results.csv] [--plots DIR]
+Prints one PASS/FAIL line per target; exits 1 when one is missed.
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+
+R = 1e-5            # particle radius [m]
+SIGMA = 7.07e-3     # [N/m], constant/transportProperties
+MU = 0.1            # nu*rhoInf [Pa s]
+TAU = 3*MU*R/SIGMA  # overdamped relaxation time [s]
+PAPER_DX = 1e-3/30/R  # Table 1: 30 cells per mm, in units of r
+
+# Targets (for the smooth, MULES-like interface band at dx >= 2 r, where the
+# linear depth estimate of eq. 14 can see the whole particle); None = report
+TARGETS = {
+    "depthErr": 0.15,
+    "FmaxErr": 0.10,
+    "FmaxDepthErr": 0.15,
+    "eqErr": 0.10,
+    "eqDepthErr": 0.10,
+}
+UNITS = {
+    "depthErr": "r", "FmaxErr": "-", "FmaxDepthErr": "r", "eqErr": "r",
+    "eqDepthErr": "r", "tSettle": "tau", "lateralDrift": "r",
+}
+
+
+def targeted(profile, dxr, gradient="consistent"):
+    return profile == "smooth" and dxr >= 2 - 1e-9 and gradient == "consistent"
+
+
+def read(path):
+    with open(path) as f:
+        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+
+
+def probe_metrics(rows, theta):
+    fmax = math.pi*R*SIGMA*(1 + math.cos(theta))
+    out = {"depthErr": 0.0, "FmaxErr": 0.0, "FmaxDepthErr": 0.0, "eqErr": 0.0}
+    for k in sorted({r["lateral"] for r in rows}):
+        rr = [r for r in rows if r["lateral"] == k]
+        inside = [r for r in rr if abs(r["d_over_r"]) <= 1 + 1e-9]
+        out["depthErr"] = max(out["depthErr"], max(
+            abs(r["dEst_over_r"] - r["d_over_r"]) for r in inside))
+        best = max(rr, key=lambda r: r["F_num"])
+        out["FmaxErr"] = max(out["FmaxErr"], abs(best["F_num"] - fmax)/fmax)
+        out["FmaxDepthErr"] = max(out["FmaxDepthErr"],
+                                  abs(best["d_over_r"] + math.sin(theta/2)))
+        # the stable zero: F goes from + (pulled in) to - (pushed out)
+        zero = None
+        for a, b in zip(inside, inside[1:]):
+            if a["F_num"] > 0 and b["F_num"] <= 0:
+                s = a["F_num"]/(a["F_num"] - b["F_num"])
+                zero = a["d_over_r"] + s*(b["d_over_r"] - a["d_over_r"])
+                break
+        err = 1.0 if zero is None else abs(zero - math.cos(theta))
+        out["eqErr"] = max(out["eqErr"], err)
+    return out
+
+
+def settle_metrics(rows, theta):
+    final = rows[-1]["depth_over_r"]
+    t_settle = rows[-1]["t"]
+    for r in reversed(rows):
+        if abs(r["depth_over_r"] - final) > 0.01:
+            break
+        t_settle = r["t"]
+    return {
+        "eqDepthErr": abs(final - math.cos(theta)),
+        "tSettle": t_settle/TAU,
+        "lateralDrift": rows[-1]["lateral_over_r"],
+    }
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("manifest")
+    ap.add_argument("--csv", default=None)
+    ap.add_argument("--plots", default=None)
+    args = ap.parse_args()
+
+    runs = []
+    with open(args.manifest) as f:
+        for line in f:
+            w = line.split()
+            if len(w) != 9:
+                continue
+            kind, d, prof, dxr, th, frac, grad, dt, rt = w
+            runs.append(dict(kind=kind, dir=d, profile=prof, dxr=float(dxr),
+                             theta=float(th), frac=float(frac), gradient=grad,
+                             dt=float(dt), runtime=float(rt)))
+
+    # Metrics per run; missing output is a failed run
+    failed_runs = []
+    for run in runs:
+        path = os.path.join(run["dir"], "out.csv")
+        try:
+            rows = read(path)
+            th = math.radians(run["theta"])
+            run["rows"] = rows
+            run["m"] = (probe_metrics if run["kind"] == "probe"
+                        else settle_metrics)(rows, th)
+        except (OSError, ValueError, IndexError, KeyError) as e:
+            failed_runs.append("%s (%s)" % (run["dir"], e))
+
+    # Aggregate: worst over interface position (frac) and, for the probe,
+    # over contact angle; one row per (kind, gradient, profile, dx[, theta])
+    results = []   # (quantity, value, target, unit, runtime)
+    groups = {}
+    for run in runs:
+        if "m" not in run:
+            continue
+        key = (run["kind"], run["gradient"], run["profile"], run["dxr"],
+               run["theta"] if run["kind"] == "settle" else None, run["dt"])
+        g = groups.setdefault(key, {"runtime": 0.0, "m": {}})
+        g["runtime"] += run["runtime"]
+        for q, v in run["m"].items():
+            g["m"][q] = max(g["m"].get(q, 0.0), v)
+
+    for key in sorted(groups, key=lambda k: (k[0], k[1], k[2], k[3], k[4] or 0, k[5])):
+        kind, grad, prof, dxr, th, dt = key
+        g = groups[key]
+        name = "%s_%s_dx%.3gr" % (kind, prof, dxr)
+        if grad != "consistent":
+            name += "_" + grad
+        if th is not None:
+            name += "_theta%g" % th
+        if kind == "settle" and abs(dt - 1e-5) > 1e-12:
+            name += "_dt%.3gtau" % (dt/TAU)
+        for q, v in sorted(g["m"].items()):
+            tgt = TARGETS.get(q) if targeted(prof, dxr, grad) else None
+            if kind == "settle" and abs(dt - 1e-5) > 1e-12:
+                tgt = None
+            results.append((name + "_" + q, v, tgt, UNITS.get(q, "-"), g["runtime"]))
+
+    status = 0
+    for q, v, t, u, rt in results:
+        if t is None:
+            continue
+        ok = (not math.isnan(v)) and v <= t
+        status |= (not ok)
+        print("%s %s: %.4g %s (tolerance <= %g %s)" % ("PASS" if ok else "FAIL", q, v, u, t, u))
+    for fr in failed_runs:
+        print("FAIL run: %s" % fr)
+        status = 1
+
+    if args.csv:
+        with open(args.csv, "w") as f:
+            f.write("quantity,value,target,unit,runtime_s\n")
+            for q, v, t, u, rt in results:
+                f.write("%s,%.6g,%s,%s,%.3g\n" % (q, v, "" if t is None else "<=%g" % t, u, rt))
+
+    if args.plots:
+        plots(runs, groups, args.plots)
+    return status
+
+
+def plots(runs, groups, outdir):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("capillaryAnalysis: matplotlib missing, no plots")
+        return
+    F0 = 2*math.pi*R*SIGMA
+    thetas = sorted({r["theta"] for r in runs})
+    colours = dict(zip(thetas, ["C0", "C1", "C2", "C3", "C4"]))
+
+    def near(a, b):
+        return abs(a - b) < 1e-6
+
+    # 1. Force against depth at the paper's resolution
+    profiles = [p for p in ("smooth", "sharp") if any(r["profile"] == p for r in runs)]
+    fig, axes = plt.subplots(1, len(profiles), figsize=(6*len(profiles), 4.5), squeeze=False)
+    for ax, prof in zip(axes[0], profiles):
+        for th in thetas:
+            sel = [r for r in runs if r["kind"] == "probe" and "rows" in r
+                   and r["profile"] == prof and near(r["dxr"], PAPER_DX)
+                   and r["gradient"] == "consistent" and r["theta"] == th]
+            if not sel:
+                continue
+            d = [x / 100 for x in range(-120, 121)]
+            t = math.radians(th)
+            exact = [(2*math.pi*R*SIGMA*math.sin(math.acos(-x))*math.sin(math.acos(-x) + t)
+                      if abs(x) < 1 else 0)/F0 for x in d]
+            ax.plot(d, exact, "-", color=colours[th], label="eq. 14, $\\Theta$ = %g°" % th)
+            for r in sel:
+                ax.plot([x["d_over_r"] for x in r["rows"]],
+                        [x["F_num"]/F0 for x in r["rows"]], ".", ms=1.5,
+                        color=colours[th], alpha=0.4)
+        ax.axhline(0, color="k", lw=0.5)
+        ax.set_xlabel("depth of the centre below the surface d/r")
+        ax.set_ylabel("F / (2 $\\pi$ r $\\sigma$) (into the liquid)")
+        ax.set_title("%s interface, $\\Delta x$ = %.3g r (dots: ParticleForce)" % (prof, PAPER_DX))
+        ax.legend(fontsize=7); ax.grid(alpha=0.3)
+    fig.tight_layout(); fig.savefig(os.path.join(outdir, "forceVsDepth.png"), dpi=120)
+    plt.close(fig)
+
+    # 2. Probe errors against resolution
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
+    for ax, q in zip(axes, ("depthErr", "FmaxErr", "eqErr")):
+        for prof, mk in (("smooth", "o-"), ("sharp", "s--")):
+            pts = sorted((k[3], g["m"][q]) for k, g in groups.items()
+                         if k[0] == "probe" and k[1] == "consistent" and k[2] == prof)
+            if pts:
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], mk, label=prof)
+        if q in TARGETS:
+            ax.axhline(TARGETS[q], color="r", lw=0.8, ls=":", label="target (smooth, dx >= 2r)")
+        ax.axvline(PAPER_DX, color="grey", lw=0.8, ls="--", label="paper (30 cells/mm)")
+        ax.set_xlabel("cell size / particle radius"); ax.set_ylabel("%s [%s]" % (q, UNITS[q]))
+        ax.set_xscale("log"); ax.grid(alpha=0.3, which="both"); ax.legend(fontsize=7)
+    axes[0].set_title("depth seen by the force"); axes[1].set_title("largest pull")
+    axes[2].set_title("zero of the force (equilibrium)")
+    fig.tight_layout(); fig.savefig(os.path.join(outdir, "probeErrorVsResolution.png"), dpi=120)
+    plt.close(fig)
+
+    # 3. Settling trajectories at the paper's resolution
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    for r in runs:
+        if (r["kind"] == "settle" and "rows" in r and r["profile"] == "smooth"
+                and near(r["dxr"], PAPER_DX) and abs(r["dt"] - 1e-5) < 1e-12):
+            ax.plot([x["t"]/TAU for x in r["rows"]], [x["depth_over_r"] for x in r["rows"]],
+                    color=colours[r["theta"]], lw=1,
+                    label="$\\Theta$ = %g°, surface at %.2f of a cell" % (r["theta"], r["frac"]))
+    for th in thetas:
+        ax.axhline(math.cos(math.radians(th)), color=colours[th], ls=":", lw=0.8)
+    ax.set_xlabel("t / $\\tau$   ($\\tau$ = 3 $\\mu$ r / $\\sigma$ = %.3g ms)" % (TAU*1e3))
+    ax.set_ylabel("depth d/r (dotted: r cos $\\Theta$)")
+    ax.set_title("release at -0.8 r, smooth interface, $\\Delta x$ = %.3g r" % PAPER_DX)
+    ax.grid(alpha=0.3); ax.legend(fontsize=6)
+    fig.tight_layout(); fig.savefig(os.path.join(outdir, "settleTrajectories.png"), dpi=120)
+    plt.close(fig)
+
+    # 4. Settled depth error against resolution, and against run time
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.2))
+    for prof, ls in (("smooth", "-"), ("sharp", "--")):
+        for th in thetas:
+            pts = sorted((k[3], g["m"]["eqDepthErr"]) for k, g in groups.items()
+                         if k[0] == "settle" and k[2] == prof and k[4] == th
+                         and abs(k[5] - 1e-5) < 1e-12)
+            if pts:
+                axes[0].plot([p[0] for p in pts], [p[1] for p in pts], "o" + ls,
+                             color=colours[th], label="%s, $\\Theta$ = %g°" % (prof, th))
+    axes[0].axhline(TARGETS["eqDepthErr"], color="r", lw=0.8, ls=":", label="target (smooth)")
+    axes[0].axvline(PAPER_DX, color="grey", lw=0.8, ls="--")
+    axes[0].set_xscale("log"); axes[0].set_xlabel("cell size / particle radius")
+    axes[0].set_ylabel("|settled depth - r cos $\\Theta$| / r"); axes[0].grid(alpha=0.3, which="both")
+    axes[0].legend(fontsize=6)
+    pts = sorted((g["runtime"], g["m"]["eqDepthErr"], k[5]) for k, g in groups.items()
+                 if k[0] == "settle" and k[2] == "smooth" and near(k[3], PAPER_DX) and k[4] == 60)
+    if pts:
+        axes[1].plot([p[0] for p in pts], [p[1] for p in pts], "o-")
+        for p in pts:
+            axes[1].annotate("dt = %.2g $\\tau$" % (p[2]/TAU), (p[0], p[1]), fontsize=7)
+    axes[1].set_xscale("log"); axes[1].set_xlabel("wall-clock run time [s] (20 $\\tau$ simulated)")
+    axes[1].set_ylabel("|settled depth - r cos $\\Theta$| / r, $\\Theta$ = 60°")
+    axes[1].grid(alpha=0.3, which="both")
+    fig.tight_layout(); fig.savefig(os.path.join(outdir, "settleErrorVsResolutionAndRuntime.png"), dpi=120)
+    plt.close(fig)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
