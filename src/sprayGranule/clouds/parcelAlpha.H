@@ -28,11 +28,12 @@ SourceFiles
 namespace Foam
 {
 
-//- The alpha a parcel carries
+//- The alpha a parcel carries; a parcel that has never moved (alpha not
+//  yet set, -1) counts as dry
 template<class ParcelType>
 inline scalar parcelAlpha(const ParcelType& p)
 {
-    return p.alpha();
+    return max(p.alpha(), scalar(0));
 }
 
 

@@ -17,6 +17,10 @@ void Foam::setParcelAlpha
     const volScalarField& alpha
 )
 {
+    // Parcels injected during the coming evolve take their first alpha
+    // from this field (SprayGranuleParcel::move)
+    sprayGranuleCloud::parcelType::alphaName = alpha.name();
+
     autoPtr<interpolation<scalar>> interp =
         interpolation<scalar>::New("cellPoint", alpha);
 

@@ -12,6 +12,15 @@ Description
     (2015): every contact needs alpha_ij = (alpha_i + alpha_j)/2, also when
     particle j lives on another processor.
 
+    A new parcel (injected, or read from a cloud without an alpha field)
+    starts with alpha = -1, "not set"; on its first move, which comes before
+    its first collision (OpenFOAM moves every injected parcel once), it
+    takes the cell value of the registered field named alphaName
+    (setParcelAlpha records the name; default "alpha.water"; 0 if there is
+    no such field). Without this an injected parcel would see dry cohesion
+    for its first fluid step, and the jump of omega at the next step puts
+    energy into resting cohesive contacts.
+
     Carrying alpha with the parcel makes that work everywhere: the parcel's
     stream operator sends it with every parcel that crosses a processor
     boundary and with every referred copy PairCollision sends for
@@ -82,6 +91,9 @@ public:
         //- Runtime type information
         TypeName("SprayGranuleParcel");
 
+        //- Name of the field new parcels take their first alpha from
+        static word alphaName;
+
         //- String representation of properties
         AddToPropertyList
         (
@@ -92,7 +104,7 @@ public:
 
     // Constructors
 
-        //- Construct from mesh, coordinates and topology; alpha = 0
+        //- Construct from mesh, coordinates and topology; alpha not set
         inline SprayGranuleParcel
         (
             const polyMesh& mesh,
@@ -103,8 +115,7 @@ public:
         );
 
         //- Construct from a position and a cell, searching for the rest of
-        //  the topology (the injectors' constructor); alpha = 0 until the
-        //  next setParcelAlpha
+        //  the topology (the injectors' constructor); alpha not set
         inline SprayGranuleParcel
         (
             const polyMesh& mesh,
@@ -176,10 +187,23 @@ public:
             inline scalar& alpha();
 
 
+        // Tracking
+
+            //- Move the parcel; a parcel without alpha first takes the cell
+            //  value of the alphaName field
+            template<class TrackCloudType>
+            bool move
+            (
+                TrackCloudType& cloud,
+                trackingData& td,
+                const scalar trackTime
+            );
+
+
         // I-O
 
             //- Read the fields (alpha is optional: a stock colliding cloud
-            //  can be restarted as this one, alpha then starts at 0)
+            //  can be restarted as this one, alpha is then not set)
             template<class CloudType>
             static void readFields(CloudType& c);
 

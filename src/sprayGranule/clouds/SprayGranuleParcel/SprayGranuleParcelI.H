@@ -18,7 +18,7 @@ inline Foam::SprayGranuleParcel<ParcelType>::SprayGranuleParcel
 )
 :
     ParcelType(mesh, coordinates, celli, tetFacei, tetPti),
-    alpha_(0)
+    alpha_(-1)
 {}
 
 
@@ -31,7 +31,7 @@ inline Foam::SprayGranuleParcel<ParcelType>::SprayGranuleParcel
 )
 :
     ParcelType(mesh, position, celli),
-    alpha_(0)
+    alpha_(-1)
 {}
 
 

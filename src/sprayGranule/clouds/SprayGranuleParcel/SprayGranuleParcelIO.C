@@ -28,7 +28,7 @@ Foam::SprayGranuleParcel<ParcelType>::SprayGranuleParcel
 )
 :
     ParcelType(mesh, is, readFields, newFormat),
-    alpha_(0)
+    alpha_(-1)
 {
     if (readFields)
     {
@@ -53,11 +53,11 @@ void Foam::SprayGranuleParcel<ParcelType>::readFields(CloudType& c)
 
     if (!io.typeHeaderOk<IOField<scalar>>(true))
     {
-        // Restart from a stock colliding cloud: alpha is set before the
-        // first collision by setParcelAlpha
+        // Restart from a stock colliding cloud: alpha is set on the
+        // first move, before the first collision
         for (SprayGranuleParcel<ParcelType>& p : c)
         {
-            p.alpha_ = 0;
+            p.alpha_ = -1;
         }
         return;
     }
