@@ -258,6 +258,62 @@ def rolling(work, v0=0.01, mu=0.3, kappa=1e3, steps=50):
                 tMeet=tMeet, runtime=runtime, series=series, mu=mu, g=gEff)
 
 
+def bad_input(work):
+    """Each bad coefficient must stop the solver with a FatalIOError that
+    names the keyword and the file; omegaWet > omegaDry and too few steps
+    per contact only warn. Returns (name, ok, detail) triples."""
+    base = os.path.join(work, 'badInput_base')
+    parts = [((0.5 * BOX[0] - 1.5 * R, Y0, Z0), (0.1, 0, 0), D),
+             ((0.5 * BOX[0] + 1.5 * R, Y0, Z0), (-0.1, 0, 0), D)]
+    run_case(base, parts, 2e-6, 1e-6, OMEGAWET=1e4, OMEGADRY=1e5)
+    cloudFile = os.path.join('constant', 'kinematicCloudProperties')
+    # (name, regex, replacement, expected fatal, words the log must contain)
+    tests = [
+        ('E = 0', r'(granularContactCoeffs\s*\{\s*E\s+)\S+;', r'\g<1>0;', True, ['E', 'E > 0']),
+        ('E < 0', r'(granularContactCoeffs\s*\{\s*E\s+)\S+;', r'\g<1>-1e7;', True, ['E', 'E > 0']),
+        ('nu = 0.5', r'(\n\s*nu\s+)0\.3;', r'\g<1>0.5;', True, ['nu', '-1 < nu < 0.5']),
+        ('nu = -1', r'(\n\s*nu\s+)0\.3;', r'\g<1>-1;', True, ['nu', '-1 < nu < 0.5']),
+        ('gamma < 0', r'(\n\s*gamma\s+)\S+;', r'\g<1>-1;', True, ['gamma', 'gamma >= 0']),
+        ('kappa < 0', r'(\n\s*kappa\s+)\S+;', r'\g<1>-1;', True, ['kappa', 'kappa >= 0']),
+        ('mu < 0', r'(\n\s*mu\s+)0;', r'\g<1>-0.1;', True, ['mu', 'mu >= 0']),
+        ('omegaWet < 0', r'(\n\s*omegaWet\s+)\S+;', r'\g<1>-1;', True, ['omegaWet', 'omegaWet >= 0']),
+        ('omegaDry < 0', r'(\n\s*omegaDry\s+)\S+;', r'\g<1>-1;', True, ['omegaDry', 'omegaDry >= 0']),
+        ('gamma missing', r'\n\s*gamma\s+\S+;[^\n]*', '', True, ['Missing', 'gamma']),
+        ('unknown pair model', r'pairModel granularContact;', 'pairModel granularContacts;', True, ['granularContacts', 'granularContact']),
+        ('omegaWet > omegaDry warns', r'(\n\s*omegaWet\s+)\S+;', r'\g<1>2e5;', False, ['Warning', 'omegaWet']),
+        ('under-resolved warns', r'(\n\s*collisionResolutionSteps\s+)\S+;', r'\g<1>10;', False, ['Warning', 'under-resolved']),
+    ]
+    out = []
+    for name, pat, rep, fatal, words in tests:
+        case = os.path.join(work, 'badInput_' + re.sub(r'\W+', '_', name))
+        if os.path.exists(case):
+            shutil.rmtree(case)
+        shutil.copytree(base, case, ignore=shutil.ignore_patterns('[1-9]*', '0.*', 'log.*'))
+        path = os.path.join(case, cloudFile)
+        text = open(path).read()
+        new = re.sub(pat, rep, text, count=1)
+        if new == text:
+            out.append((name, False, 'pattern not found'))
+            continue
+        open(path, 'w').write(new)
+        r = subprocess.run(['sprayGranuleFoam', '-case', case],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           universal_newlines=True)
+        log = r.stdout
+        isFatal = 'FOAM FATAL IO ERROR' in log
+        hasFile = 'kinematicCloudProperties' in log
+        missing = [w for w in words if w not in log]
+        if fatal:
+            ok = isFatal and r.returncode != 0 and hasFile and not missing
+        else:
+            ok = r.returncode == 0 and not missing
+        detail = ('exit %d, %s, file %s, missing words %s'
+                  % (r.returncode, 'FatalIOError' if isFatal else 'no FatalIOError',
+                     'named' if hasFile else 'not named', missing or 'none'))
+        out.append((name, ok, detail))
+    return out
+
+
 # --------------------------------------------------------------------------
 # Reporting
 # --------------------------------------------------------------------------
@@ -468,6 +524,11 @@ def main():
         blend.append(dict(alpha=al, h=r['h'], heq=r['heq'], wet=wet, dry=dry))
         rep.check('wet/dry: overlap at alpha = %g (omega_eff = %g)'
                   % (al, r['omega']), r['h'], r['heq'], 0.01, 'm', r['runtime'])
+
+    # Bad input: a FatalIOError naming the keyword and the file, or a warning
+    for name, ok, detail in bad_input(work):
+        print('%s bad input %s: %s' % ('PASS' if ok else 'FAIL', name, detail))
+        rep.failed += 0 if ok else 1
 
     rep.write()
     plots(out, sweep if len(sweep) > 1 else None,
