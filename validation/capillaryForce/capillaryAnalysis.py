@@ -11,7 +11,8 @@ the 5 lateral positions in the cell:
   depthErr      max |d_est - d|/r over |d| <= r (d_est: what the force sees)
   FmaxErr       |max_d F - pi r sigma (1 + cos Theta)| / that maximum
   FmaxDepthErr  |argmax_d F + r sin(Theta/2)| / r
-  eqErr         |zero of F - r cos Theta| / r (static equilibrium)
+  eqErr         |zero of F - r cos Theta| / r (static equilibrium; 1 if
+                F has no stable zero in -1.2 r ... 1.2 r)
 Settle (one particle released at -0.8 r, Stokes drag, frozen surface):
   eqDepthErr    |final depth - r cos Theta| / r
   tSettle       time to stay within 0.01 r of the final depth, in units of the
@@ -32,11 +33,12 @@ MU = 0.1            # nu*rhoInf [Pa s]
 TAU = 3*MU*R/SIGMA  # overdamped relaxation time [s]
 PAPER_DX = 1e-3/30/R  # Table 1: 30 cells per mm, in units of r
 
-# Targets (for the smooth, MULES-like interface band at dx >= 2 r, where the
-# linear depth estimate of eq. 14 can see the whole particle); None = report
+# Targets (see targeted(): smooth, MULES-like interface band; cells from the
+# paper's size down to r; the error is an offset ~0.026 dx, so coarser cells
+# are reported only)
 TARGETS = {
     "depthErr": 0.15,
-    "FmaxErr": 0.10,
+    "FmaxErr": 0.02,
     "FmaxDepthErr": 0.15,
     "eqErr": 0.10,
     "eqDepthErr": 0.10,
@@ -47,8 +49,11 @@ UNITS = {
 }
 
 
-def targeted(profile, dxr, gradient="consistent"):
-    return profile == "smooth" and dxr >= 2 - 1e-9 and gradient == "consistent"
+def targeted(profile, dxr, gradient="distance"):
+    """Targets hold for the default depth method on the smooth band, from
+    cells as large as the paper's (30 per mm, 3.33 r) down to cells of r"""
+    return (profile == "smooth" and 1 - 1e-9 <= dxr <= PAPER_DX + 1e-9
+            and gradient == "distance")
 
 
 def read(path):
@@ -70,7 +75,7 @@ def probe_metrics(rows, theta):
                                   abs(best["d_over_r"] + math.sin(theta/2)))
         # the stable zero: F goes from + (pulled in) to - (pushed out)
         zero = None
-        for a, b in zip(inside, inside[1:]):
+        for a, b in zip(rr, rr[1:]):
             if a["F_num"] > 0 and b["F_num"] <= 0:
                 s = a["F_num"]/(a["F_num"] - b["F_num"])
                 zero = a["d_over_r"] + s*(b["d_over_r"] - a["d_over_r"])
@@ -143,7 +148,7 @@ def main():
         kind, grad, prof, dxr, th, dt = key
         g = groups[key]
         name = "%s_%s_dx%.3gr" % (kind, prof, dxr)
-        if grad != "consistent":
+        if grad != "distance":
             name += "_" + grad
         if th is not None:
             name += "_theta%g" % th
@@ -199,7 +204,7 @@ def plots(runs, groups, outdir):
         for th in thetas:
             sel = [r for r in runs if r["kind"] == "probe" and "rows" in r
                    and r["profile"] == prof and near(r["dxr"], PAPER_DX)
-                   and r["gradient"] == "consistent" and r["theta"] == th]
+                   and r["gradient"] == "distance" and r["theta"] == th]
             if not sel:
                 continue
             d = [x / 100 for x in range(-120, 121)]
@@ -224,7 +229,7 @@ def plots(runs, groups, outdir):
     for ax, q in zip(axes, ("depthErr", "FmaxErr", "eqErr")):
         for prof, mk in (("smooth", "o-"), ("sharp", "s--")):
             pts = sorted((k[3], g["m"][q]) for k, g in groups.items()
-                         if k[0] == "probe" and k[1] == "consistent" and k[2] == prof)
+                         if k[0] == "probe" and k[1] == "distance" and k[2] == prof)
             if pts:
                 ax.plot([p[0] for p in pts], [p[1] for p in pts], mk, label=prof)
         if q in TARGETS:

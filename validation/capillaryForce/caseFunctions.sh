@@ -14,7 +14,7 @@ capBuildDriver() {
         || { echo "capillaryForce: building the driver failed, see $capDir/log.wmake"; return 1; }
 }
 
-# capCase DIR PROFILE DXOVERR THETA FRAC GRADIENT ENDTIME DELTAT
+# capCase DIR PROFILE DXOVERR THETA FRAC DEPTHMETHOD ENDTIME DELTAT
 #   sets up DIR: mesh of cell size DXOVERR*r, surface at FRAC of the middle
 #   cell layer, alpha profile sharp|smooth, contact angle THETA [deg];
 #   prints z0
@@ -30,7 +30,7 @@ capCase() {
         "$d/system/blockMeshDict.template" > "$d/system/blockMeshDict"
     sed -e "s/@ENDTIME@/$et/;s/@DELTAT@/$dt/" \
         "$d/system/controlDict.template" > "$d/system/controlDict"
-    sed -e "s/@THETA@/$th/;s/@GRADIENT@/$grad/" \
+    sed -e "s/@THETA@/$th/;s/@DEPTH@/$grad/" \
         "$d/constant/kinematicCloudProperties.template" \
         > "$d/constant/kinematicCloudProperties"
     rm -f "$d"/system/*.template "$d"/constant/*.template
@@ -39,11 +39,11 @@ capCase() {
     echo "$z0"
 }
 
-# capRun DIR MODE PROFILE DXOVERR THETA FRAC [GRADIENT ENDTIME DELTAT DEPTH0]
+# capRun DIR MODE PROFILE DXOVERR THETA FRAC [DEPTHMETHOD ENDTIME DELTAT DEPTH0]
 #   sets up and runs one case; the driver writes DIR/out.csv
 capRun() {
     local d="$1" mode="$2" prof="$3" dxr="$4" th="$5" frac="$6"
-    local grad="${7:-consistent}" et="${8:-8.5e-3}" dt="${9:-1e-5}" d0="${10:--0.8}"
+    local grad="${7:-distance}" et="${8:-8.5e-3}" dt="${9:-1e-5}" d0="${10:--0.8}"
     local z0
     z0=$(capCase "$d" "$prof" "$dxr" "$th" "$frac" "$grad" "$et" "$dt") || {
         echo "capillaryForce: case set-up failed in $d"; return 1; }

@@ -166,6 +166,17 @@ int main(int argc, char *argv[])
         const label nDepth = 241;
         const scalar dt = runTime.deltaTValue();
 
+        // One parcel of the probed size in the cloud, as in a run: the
+        // force sizes its distance band by the largest parcel
+        {
+            const label celli = mesh.findCell(c);
+            parcelType* pPtr = new parcelType(mesh, c, celli);
+            pPtr->d() = D;
+            pPtr->rho() = rhoP;
+            pPtr->nParticle() = 1;
+            cloud.addParticle(pPtr);
+        }
+
         cloud.forces().cacheFields(true);
         parcelType::trackingData td(cloud);
 

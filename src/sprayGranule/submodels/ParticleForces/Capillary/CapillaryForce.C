@@ -12,15 +12,17 @@
 #include "IOdictionary.H"
 #include "unitConversion.H"
 #include "volPointInterpolation.H"
+#include "calculatedFvPatchFields.H"
 
 // * * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * //
 
 template<class CloudType>
-const Foam::Enum<typename Foam::CapillaryForce<CloudType>::gradientMethod>
-Foam::CapillaryForce<CloudType>::gradientMethodNames
+const Foam::Enum<typename Foam::CapillaryForce<CloudType>::depthMethod>
+Foam::CapillaryForce<CloudType>::depthMethodNames
 ({
-    { gradientMethod::consistent, "consistent" },
-    { gradientMethod::interpolated, "interpolated" },
+    { depthMethod::distance, "distance" },
+    { depthMethod::linear, "linear" },
+    { depthMethod::interpolated, "interpolated" },
 });
 
 
@@ -30,6 +32,13 @@ template<class CloudType>
 Foam::word Foam::CapillaryForce<CloudType>::gradAlphaName() const
 {
     return IOobject::groupName("capillaryForce:grad", alphaName_);
+}
+
+
+template<class CloudType>
+Foam::word Foam::CapillaryForce<CloudType>::depthFieldName() const
+{
+    return IOobject::groupName("capillaryForce:depth", alphaName_);
 }
 
 
@@ -189,13 +198,13 @@ Foam::CapillaryForce<CloudType>::CapillaryForce
     ),
     theta_(readTheta()),
     sigma_(readSigma()),
-    gradient_
+    depth_
     (
-        gradientMethodNames.getOrDefault
+        depthMethodNames.getOrDefault
         (
-            "gradient",
+            "depth",
             this->coeffs(),
-            gradientMethod::consistent
+            depthMethod::distance
         )
     ),
     interpolationScheme_
@@ -206,8 +215,8 @@ Foam::CapillaryForce<CloudType>::CapillaryForce
             "cellPoint"
         )
     ),
-    alphaPtr_(nullptr),
-    alphaPointPtr_(nullptr),
+    tetFieldPtr_(nullptr),
+    tetFieldPointPtr_(nullptr),
     alphaInterpPtr_(nullptr),
     gradAlphaInterpPtr_(nullptr)
 {
@@ -230,7 +239,7 @@ Foam::CapillaryForce<CloudType>::CapillaryForce
 
     Info<< "    capillary force (eq. 14): alpha " << alphaName_
         << ", theta " << radToDeg(theta_) << " deg, sigma " << sigma_
-        << " N/m, gradient " << gradientMethodNames[gradient_]
+        << " N/m, depth " << depthMethodNames[depth_]
         << ", equilibrium depth r cos(theta) = "
         << std::cos(theta_) << " r" << endl;
 }
@@ -243,10 +252,10 @@ Foam::CapillaryForce<CloudType>::CapillaryForce(const CapillaryForce& cf)
     alphaName_(cf.alphaName_),
     theta_(cf.theta_),
     sigma_(cf.sigma_),
-    gradient_(cf.gradient_),
+    depth_(cf.depth_),
     interpolationScheme_(cf.interpolationScheme_),
-    alphaPtr_(nullptr),
-    alphaPointPtr_(nullptr),
+    tetFieldPtr_(nullptr),
+    tetFieldPointPtr_(nullptr),
     alphaInterpPtr_(nullptr),
     gradAlphaInterpPtr_(nullptr)
 {}
@@ -263,15 +272,24 @@ void Foam::CapillaryForce<CloudType>::cacheFields(const bool store)
     if (store)
     {
         const volScalarField& alpha = this->alpha();
-        alphaPtr_ = &alpha;
 
-        if (gradient_ == gradientMethod::consistent)
+        if (depth_ != depthMethod::interpolated)
         {
+            tetFieldPtr_ =
+            (
+                depth_ == depthMethod::distance
+              ? &updateDepthField(alpha)
+              : &alpha
+            );
+
             // The point values cellPoint interpolates between; alpha
             // changes every time step, so rebuild them every time
-            alphaPointPtr_.reset
+            tetFieldPointPtr_.reset
             (
-                volPointInterpolation::New(mesh).interpolate(alpha).ptr()
+                volPointInterpolation::New(mesh).interpolate
+                (
+                    *tetFieldPtr_
+                ).ptr()
             );
             return;
         }
@@ -299,8 +317,8 @@ void Foam::CapillaryForce<CloudType>::cacheFields(const bool store)
     }
     else
     {
-        alphaPtr_ = nullptr;
-        alphaPointPtr_.clear();
+        tetFieldPtr_ = nullptr;
+        tetFieldPointPtr_.clear();
         alphaInterpPtr_.clear();
         gradAlphaInterpPtr_.clear();
 
@@ -310,40 +328,265 @@ void Foam::CapillaryForce<CloudType>::cacheFields(const bool store)
         {
             gradPtr->checkOut();
         }
+        // The distance field is kept (it is rebuilt in place): a solver or
+        // function object may write or read it between time steps
     }
 }
 
 
 template<class CloudType>
-void Foam::CapillaryForce<CloudType>::alphaAndGradient
-(
-    const typename CloudType::parcelType& p,
-    scalar& alphaP,
-    vector& gradAlphaP
-) const
+const Foam::volScalarField&
+Foam::CapillaryForce<CloudType>::updateDepthField(const volScalarField& alpha)
 {
-    const barycentric& w = p.coordinates();
-    const tetIndices tetIs = p.currentTetIndices();
+    const fvMesh& mesh = this->mesh();
+    const scalar alphaB = 0.5;
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+    const vectorField& C = mesh.C();
+    const volVectorField gradAlpha(fvc::grad(alpha));
 
-    if (gradient_ == gradientMethod::interpolated)
+    volScalarField* DPtr =
+        mesh.template getObjectPtr<volScalarField>(depthFieldName());
+    if (!DPtr)
     {
-        alphaP = alphaInterpPtr_().interpolate(w, tetIs);
-        gradAlphaP = gradAlphaInterpPtr_().interpolate(w, tetIs);
-        return;
+        DPtr = new volScalarField
+        (
+            IOobject
+            (
+                depthFieldName(),
+                mesh.time().timeName(),
+                mesh,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE
+            ),
+            mesh,
+            dimensionedScalar("D", dimLength, GREAT),
+            calculatedFvPatchScalarField::typeName
+        );
+        DPtr->store();
+    }
+    volScalarField& D = *DPtr;
+    scalarField& Di = D.primitiveFieldRef();
+    Di = GREAT;
+
+    // The normal carried along with the distance: grad(alpha) vanishes a
+    // few cells from a sharp surface, so the layers take their normal from
+    // the layer they grow from
+    volVectorField N
+    (
+        IOobject
+        (
+            "capillaryForce:normal",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh,
+        dimensionedVector(dimless, Zero),
+        calculatedFvPatchVectorField::typeName
+    );
+    vectorField& Ni = N.primitiveFieldRef();
+
+    const auto unitNormal = [](const vector& g)
+    {
+        const scalar m = mag(g);
+        return (m > VSMALL ? g/m : vector(Zero));
+    };
+    const auto isSet = [](const scalar d)
+    {
+        return mag(d) < 0.5*GREAT;
+    };
+
+    // 1. The cells on either side of a face that the 0.5 level crosses:
+    //    alpha linear between the centres puts the surface at the fraction
+    //    s of delta = x_N - x_C; the depth of C is (x_C - x_s).n
+    const auto cross = [&]
+    (
+        const label c,
+        const scalar aC,
+        const scalar aN,
+        const vector& delta,
+        const vector& n
+    )
+    {
+        const scalar dC = -(aC - alphaB)/(aC - aN)*(delta & n);
+        if (mag(dC) < mag(Di[c]))
+        {
+            Di[c] = dC;
+            Ni[c] = n;
+        }
+    };
+
+    forAll(nei, facei)
+    {
+        const label o = own[facei];
+        const label n = nei[facei];
+        if ((alpha[o] >= alphaB) != (alpha[n] >= alphaB))
+        {
+            const vector nf(unitNormal(gradAlpha[o] + gradAlpha[n]));
+            const vector delta(C[n] - C[o]);
+            cross(o, alpha[o], alpha[n], delta, nf);
+            cross(n, alpha[n], alpha[o], -delta, nf);
+        }
+    }
+    forAll(mesh.boundary(), patchi)
+    {
+        const fvPatch& fvp = mesh.boundary()[patchi];
+        if (!fvp.coupled())
+        {
+            continue;
+        }
+        const scalarField aN
+        (
+            alpha.boundaryField()[patchi].patchNeighbourField()
+        );
+        const vectorField gN
+        (
+            gradAlpha.boundaryField()[patchi].patchNeighbourField()
+        );
+        // Cell centre to neighbour cell centre across the coupled patch
+        const vectorField delta(fvp.delta());
+        const labelUList& fc = fvp.faceCells();
+        forAll(fc, i)
+        {
+            const label c = fc[i];
+            if ((alpha[c] >= alphaB) != (aN[i] >= alphaB))
+            {
+                cross
+                (
+                    c, alpha[c], aN[i], delta[i],
+                    unitNormal(gradAlpha[c] + gN[i])
+                );
+            }
+        }
     }
 
-    // cellPoint's linear alpha in the tet (cell centre a, face points
+    // 2. Further layers by extrapolation along the neighbour's normal,
+    //    D_C = D_N + (x_C - x_N).n_N, averaged over the set neighbours,
+    //    with n_C the normalised sum of theirs.
+    //    Enough layers that every tet a cut particle can sit in has only
+    //    set cells around its points: the particle radius in cells, plus 2
+    const scalar dxMin = Foam::cbrt(gMin(mesh.V()));
+    const label nLayers = min
+    (
+        label(20),
+        2 + label(std::ceil(0.5*this->owner().Dmax()/dxMin))
+    );
+
+    for (label layer = 0; layer < nLayers; ++layer)
+    {
+        D.correctBoundaryConditions();
+        N.correctBoundaryConditions();
+        const scalarField D0(Di);
+        scalarField sum(D0.size(), Zero);
+        vectorField nSum(D0.size(), Zero);
+        labelField count(D0.size(), Zero);
+
+        const auto extend = [&]
+        (
+            const label c,
+            const scalar DN,
+            const vector& deltaCN,
+            const vector& nN
+        )
+        {
+            sum[c] += DN - (deltaCN & nN);
+            nSum[c] += nN;
+            ++count[c];
+        };
+
+        forAll(nei, facei)
+        {
+            const label o = own[facei];
+            const label n = nei[facei];
+            if (isSet(D0[o]) && !isSet(D0[n]))
+            {
+                extend(n, D0[o], C[o] - C[n], Ni[o]);
+            }
+            else if (isSet(D0[n]) && !isSet(D0[o]))
+            {
+                extend(o, D0[n], C[n] - C[o], Ni[n]);
+            }
+        }
+        forAll(mesh.boundary(), patchi)
+        {
+            const fvPatch& fvp = mesh.boundary()[patchi];
+            if (!fvp.coupled())
+            {
+                continue;
+            }
+            const scalarField DN(D.boundaryField()[patchi].patchNeighbourField());
+            const vectorField NN(N.boundaryField()[patchi].patchNeighbourField());
+            const vectorField delta(fvp.delta());
+            const labelUList& fc = fvp.faceCells();
+            forAll(fc, i)
+            {
+                if (!isSet(D0[fc[i]]) && isSet(DN[i]))
+                {
+                    extend(fc[i], DN[i], delta[i], NN[i]);
+                }
+            }
+        }
+
+        forAll(Di, c)
+        {
+            if (count[c])
+            {
+                Di[c] = sum[c]/count[c];
+                Ni[c] = unitNormal(nSum[c]);
+            }
+        }
+    }
+
+    // Far from the surface: +-GREAT by phase, i.e. no contact
+    forAll(Di, c)
+    {
+        if (!isSet(Di[c]))
+        {
+            Di[c] = (alpha[c] >= alphaB ? GREAT : -GREAT);
+        }
+    }
+
+    // Walls and other plain patches take the cell value (zero gradient):
+    // their point values then continue the distance instead of +-GREAT
+    D.correctBoundaryConditions();
+    volScalarField::Boundary& Db = D.boundaryFieldRef();
+    forAll(Db, patchi)
+    {
+        if (!Db[patchi].coupled())
+        {
+            Db[patchi] = Db[patchi].patchInternalField();
+        }
+    }
+
+    return D;
+}
+
+
+template<class CloudType>
+void Foam::CapillaryForce<CloudType>::tetValue
+(
+    const typename CloudType::parcelType& p,
+    scalar& value,
+    vector& gradient
+) const
+{
+    // cellPoint's linear field in the tet (cell centre a, face points
     // b, c, d) and its gradient: (b-a, c-a, d-a) grad = (fb-fa, fc-fa, fd-fa)
     const fvMesh& mesh = this->mesh();
+    const barycentric& w = p.coordinates();
+    const tetIndices tetIs = p.currentTetIndices();
     const triFace tri(tetIs.faceTriIs(mesh));
-    const pointScalarField& alphaPoint = alphaPointPtr_();
+    const pointScalarField& pointValues = tetFieldPointPtr_();
 
-    const scalar fa = (*alphaPtr_)[tetIs.cell()];
-    const scalar fb = alphaPoint[tri[0]];
-    const scalar fc = alphaPoint[tri[1]];
-    const scalar fd = alphaPoint[tri[2]];
+    const scalar fa = (*tetFieldPtr_)[tetIs.cell()];
+    const scalar fb = pointValues[tri[0]];
+    const scalar fc = pointValues[tri[1]];
+    const scalar fd = pointValues[tri[2]];
 
-    alphaP = fa*w[0] + fb*w[1] + fc*w[2] + fd*w[3];
+    value = fa*w[0] + fb*w[1] + fc*w[2] + fd*w[3];
 
     const tetPointRef tet(tetIs.tet(mesh));
     const tensor edges(tet.b() - tet.a(), tet.c() - tet.a(), tet.d() - tet.a());
@@ -352,11 +595,11 @@ void Foam::CapillaryForce<CloudType>::alphaAndGradient
     const scalar scale = magSqr(tet.b() - tet.a());
     if (mag(det(edges)) > 1e-9*scale*Foam::sqrt(scale))
     {
-        gradAlphaP = inv(edges) & vector(fb - fa, fc - fa, fd - fa);
+        gradient = inv(edges) & vector(fb - fa, fc - fa, fd - fa);
     }
     else
     {
-        gradAlphaP = Zero;
+        gradient = Zero;
     }
 }
 
@@ -368,14 +611,38 @@ Foam::scalar Foam::CapillaryForce<CloudType>::depth
     vector& nHat
 ) const
 {
-    scalar alphaP = 0;
-    vector gradAlphaP = Zero;
-    alphaAndGradient(p, alphaP, gradAlphaP);
+    scalar value = 0;
+    vector gradient = Zero;
 
-    const scalar magGradAlphaP = mag(gradAlphaP);
-    nHat = (magGradAlphaP > VSMALL ? gradAlphaP/magGradAlphaP : Zero);
+    if (depth_ == depthMethod::interpolated)
+    {
+        value = alphaInterpPtr_().interpolate
+        (
+            p.coordinates(),
+            p.currentTetIndices()
+        );
+        gradient = gradAlphaInterpPtr_().interpolate
+        (
+            p.coordinates(),
+            p.currentTetIndices()
+        );
+    }
+    else
+    {
+        tetValue(p, value, gradient);
+    }
 
-    return contactLaws::capillaryDepth(alphaP, magGradAlphaP);
+    const scalar magGradient = mag(gradient);
+    nHat = (magGradient > VSMALL ? gradient/magGradient : Zero);
+
+    if (depth_ == depthMethod::distance)
+    {
+        // The value is the depth; near the far cells (+-GREAT) it is
+        // meaningless but far outside any particle, so no contact
+        return (magGradient > VSMALL ? value : GREAT);
+    }
+
+    return contactLaws::capillaryDepth(value, magGradient);
 }
 
 

@@ -38,10 +38,25 @@ Description
     The pressure force of eq. 13 is left out, as in the paper (it
     contradicts the cell-averaged coupling, section 2.3).
 
-    The depth is linearised from the local alpha profile, so the law is only
-    as good as that profile is linear over the particle: a band of
-    0 < alpha < 1 at least as wide as the particle (cell size >~ r) is
-    needed; see validation/capillaryForce for the error against resolution.
+    How the depth d is obtained (keyword depth):
+    - distance (default): a signed distance to the alpha = 0.5 surface is
+      reconstructed on the cells near it every time step: in the cells on
+      either side of a face the surface crosses, the distance along the
+      normal to the crossing point (alpha linear between the two centres);
+      in the next layers by extrapolation along the normal. Stored as
+      capillaryForce:depth.<alpha>, interpolated cellPoint (tet-linear; a
+      distance is linear across a flat surface, so this is exact there) and
+      n is the gradient of that interpolant.
+    - linear: the printed d = (alpha_p - 0.5)/|grad alpha_p| with alpha the
+      cellPoint interpolant and grad alpha its exact gradient in the
+      particle's tet; exact only where alpha is linear over the particle.
+    - interpolated: the same formula with fvc::grad(alpha) interpolated like
+      alpha (stored as capillaryForce:grad.<alpha>). Point values average
+      the peaked gradient of neighbouring cells, so |grad alpha| comes out
+      too small and d up to 30-60 % too large.
+    validation/capillaryForce measures all three against resolution. When
+    the cell is smaller than the particle the alpha band no longer spans
+    it, and only the distance method still sees the whole contact range.
 
     If no solver has registered the alpha field (a frozen-field test with
     a kinematic-only solver), it is read once from the start time and
@@ -59,6 +74,7 @@ Usage
                 alpha       alpha.water;  // liquid volume fraction (1 = liquid)
                 theta       60;           // contact angle [deg]
                 // sigma    7.07e-3;      // [N/m]; default: transportProperties
+                // depth    distance;     // or linear, interpolated
             }
         }
     }
@@ -69,21 +85,9 @@ Usage
         alpha       | name of the liquid volume fraction field | no  | alpha.water
         theta       | contact angle Theta, 0 < theta < 180 [deg] | yes |
         sigma       | surface tension, > 0 [N/m]               | no  | sigma of transportProperties
-        gradient    | consistent or interpolated (see below) | no | consistent
+        depth       | distance, linear or interpolated (see above) | no | distance
         interpolationScheme | interpolation of alpha, grad(alpha) when interpolated | no | cellPoint
     \endtable
-
-    gradient:
-    - consistent: alpha is the cellPoint interpolant (tet-linear between
-      the cell centre and the point values) and grad(alpha) its exact
-      gradient in the particle's tet, so that d is the distance to where
-      that same linear alpha reaches 0.5;
-    - interpolated: fvc::grad(alpha) (stored as
-      capillaryForce:grad.<alpha>) interpolated like alpha. The point
-      values of the gradient average the peaked gradient of neighbouring
-      cells, so |grad alpha| comes out too small away from the cell
-      centres and the depth up to 30-50 % too large (measured in
-      validation/capillaryForce); kept for comparison.
 
     sigma, when not given here, is the constant \c sigma entry of the
     registered IOdictionary \c transportProperties (the interFoam mixture),
@@ -119,15 +123,16 @@ class CapillaryForce
 {
 public:
 
-    //- How grad(alpha) at the particle is obtained
-    enum class gradientMethod
+    //- How the depth of the particle centre is obtained
+    enum class depthMethod
     {
-        consistent,     //!< gradient of the cellPoint alpha in the tet
-        interpolated    //!< fvc::grad(alpha), interpolated like alpha
+        distance,       //!< reconstructed signed distance, cellPoint
+        linear,         //!< (alpha - 0.5)/|grad alpha| of the tet-linear alpha
+        interpolated    //!< the same with fvc::grad(alpha) interpolated
     };
 
-    //- Names of gradientMethod
-    static const Enum<gradientMethod> gradientMethodNames;
+    //- Names of depthMethod
+    static const Enum<depthMethod> depthMethodNames;
 
 
 private:
@@ -143,17 +148,18 @@ private:
         //- Surface tension [N/m]
         const scalar sigma_;
 
-        //- How grad(alpha) at the particle is obtained
-        const gradientMethod gradient_;
+        //- How the depth is obtained
+        const depthMethod depth_;
 
         //- Interpolation scheme for alpha and grad(alpha) (interpolated)
         const word interpolationScheme_;
 
-        //- The alpha field while cached
-        const volScalarField* alphaPtr_;
+        //- The cell field interpolated tet-linearly while cached: the
+        //  signed distance [m] (distance) or alpha [-] (linear)
+        const volScalarField* tetFieldPtr_;
 
-        //- alpha at the mesh points, as cellPoint has it (consistent)
-        autoPtr<pointScalarField> alphaPointPtr_;
+        //- Its values at the mesh points, as cellPoint has them
+        autoPtr<pointScalarField> tetFieldPointPtr_;
 
         //- Interpolator of alpha at the particle centre (interpolated)
         autoPtr<interpolation<scalar>> alphaInterpPtr_;
@@ -168,6 +174,13 @@ private:
         //  InterfaceForce's "gradAlpha", which holds grad(alpha(1-alpha))
         word gradAlphaName() const;
 
+        //- Name of the stored signed-distance field
+        word depthFieldName() const;
+
+        //- Rebuild the signed distance to the alpha = 0.5 surface [m] in
+        //  the layers of cells near it, +-GREAT (by phase) elsewhere
+        const volScalarField& updateDepthField(const volScalarField& alpha);
+
         //- The alpha field: the registered one, or read from the start
         //  time and registered; FatalIOError on the 'alpha' keyword if
         //  neither exists
@@ -179,12 +192,13 @@ private:
         //- sigma from the coefficients, else from transportProperties
         scalar readSigma() const;
 
-        //- alpha [-] and grad(alpha) [1/m] at the particle centre
-        void alphaAndGradient
+        //- The tet-linear (cellPoint) value of the cached tet field at the
+        //  particle centre and its gradient in the particle's tet
+        void tetValue
         (
             const typename CloudType::parcelType& p,
-            scalar& alphaP,
-            vector& gradAlphaP
+            scalar& value,
+            vector& gradient
         ) const;
 
 
