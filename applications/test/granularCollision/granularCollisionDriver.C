@@ -1,0 +1,135 @@
+/*---------------------------------------------------------------------------*\
+  sprayGranuleFoam: drying of a single droplet of ceramic suspension
+  Copyright (C) 2026 sprayGranuleFoam developers
+  License: GNU General Public License v3 or later (see LICENSE)
+
+Application
+    granularCollisionDriver
+
+Description
+    Pure-DEM driver for the project's cloud (sprayGranuleCloud) in a carrier
+    at rest, like OpenFOAM's icoUncoupledKinematicParcelFoam: no fluid
+    solution, so the collision model (granularCollision, or pairCollision
+    with granularContact or pairSpringSliderDashpot) is the whole cost. Used
+    by validation/performance to compare the engine with the stock path on
+    the same cloud type, and to time both.
+
+    Reads constant/transportProperties (rhoInf [kg/m^3], nu [m^2/s]),
+    constant/g and 0/U. Prints, every fluid step, one line
+        DEM t <time> parcels <n> KE <linear kinetic energy [J]>
+            contacts <pairs touching> zMean <mean height [m]>
+    (contacts: pairs with a collision record, i.e. touching at the last
+    evaluation, as PairCollision and granularCollision both leave them) and
+    at the end the wall-clock time spent in evolve().
+
+Usage
+    \verbatim
+    granularCollisionDriver [-case dir]
+    \endverbatim
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "sprayGranuleCloud.H"
+#include <chrono>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Pure-DEM driver of the sprayGranuleCloud in a carrier at rest"
+    );
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "readGravitationalAcceleration.H"
+
+    IOdictionary transportProperties
+    (
+        IOobject
+        (
+            "transportProperties",
+            runTime.constant(),
+            mesh,
+            IOobject::MUST_READ_IF_MODIFIED,
+            IOobject::NO_WRITE
+        )
+    );
+
+    const dimensionedScalar rhoInf("rhoInf", dimDensity, transportProperties);
+    const dimensionedScalar nu("nu", dimViscosity, transportProperties);
+
+    volVectorField U
+    (
+        IOobject
+        (
+            "U",
+            runTime.timeName(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh
+    );
+
+    volScalarField rho
+    (
+        IOobject("rho", runTime.timeName(), mesh),
+        mesh,
+        rhoInf
+    );
+
+    volScalarField mu
+    (
+        IOobject("mu", runTime.timeName(), mesh),
+        mesh,
+        rhoInf*nu
+    );
+
+    sprayGranuleCloud cloud("kinematicCloud", rho, U, mu, g);
+
+    scalar evolveTime = 0;
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.loop())
+    {
+        const auto t0 = std::chrono::steady_clock::now();
+        cloud.evolve();
+        evolveTime +=
+            std::chrono::duration<scalar>
+            (
+                std::chrono::steady_clock::now() - t0
+            ).count();
+
+        scalar KE = 0;
+        scalar zSum = 0;
+        label nRecords = 0;
+        for (const sprayGranuleCloud::parcelType& p : cloud)
+        {
+            KE += 0.5*p.mass()*magSqr(p.U());
+            zSum += p.position().z();
+            nRecords += p.collisionRecords().pairRecords().size();
+        }
+
+        Info<< "DEM t " << runTime.value()
+            << " parcels " << cloud.size()
+            << " KE " << KE
+            << " contacts " << nRecords/2
+            << " zMean " << zSum/max(cloud.size(), 1) << endl;
+
+        runTime.write();
+    }
+
+    Info<< "evolveTime " << evolveTime << " s" << nl
+        << "ExecutionTime " << runTime.elapsedCpuTime() << " s" << nl
+        << "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

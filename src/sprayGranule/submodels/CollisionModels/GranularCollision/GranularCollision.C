@@ -1,0 +1,828 @@
+/*---------------------------------------------------------------------------*\
+  sprayGranuleFoam: drying of a single droplet of ceramic suspension
+  Copyright (C) 2026 sprayGranuleFoam developers
+  License: GNU General Public License v3 or later (see LICENSE)
+
+\*---------------------------------------------------------------------------*/
+
+#include "GranularCollision.H"
+#include "cloudExtremes.H"
+#include "parcelAlpha.H"
+#include "checkedRead.H"
+#include "wallPolyPatch.H"
+#include "boundBox.H"
+#include <chrono>
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::GranularCollision<CloudType>::checkSerial() const
+{
+    if (Pstream::parRun())
+    {
+        FatalErrorInFunction
+            << "collisionModel " << typeName << " runs in serial only: it"
+            << " has no halo exchange of particles near processor"
+            << " boundaries yet." << nl
+            << "    In parallel runs use collisionModel pairCollision with"
+            << " pairModel granularContact (the same contact law)."
+            << exit(FatalError);
+    }
+}
+
+
+template<class CloudType>
+void Foam::GranularCollision<CloudType>::setWalls(const dictionary& dict)
+{
+    const word walls(dict.lookupOrDefault<word>("walls", "none"));
+
+    if (walls == "none")
+    {
+        return;
+    }
+    if (walls != "planes")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'walls' = " << walls << " in dictionary " << dict.name()
+            << " is not known." << nl
+            << "    Required: walls none | planes" << exit(FatalIOError);
+    }
+
+    wallCoeffsPtr_.reset
+    (
+        new granularContactCoeffs
+        (
+            dict.found("wallCoeffs") ? dict.subDict("wallCoeffs") : dict
+        )
+    );
+
+    const polyBoundaryMesh& pbm = this->owner().mesh().boundaryMesh();
+    const scalar tol = 1e-9*this->owner().mesh().bounds().mag();
+
+    // Every distinct (normal, offset) of the wall faces is one plane, so a
+    // box with all walls in one patch gives its six planes. Infinite planes
+    // are exact for a convex domain of flat walls only; a curved wall would
+    // give one plane per face and is refused.
+    const label maxPlanes = 64;
+
+    forAll(pbm, patchi)
+    {
+        const polyPatch& pp = pbm[patchi];
+
+        if (!isA<wallPolyPatch>(pp))
+        {
+            continue;
+        }
+
+        forAll(pp, facei)
+        {
+            // Boundary normals point out of the domain; the plane's points
+            // into it, so that a positive distance is inside
+            const vector nf
+            (
+                -pp.faceAreas()[facei]/mag(pp.faceAreas()[facei])
+            );
+            const point& cf = pp.faceCentres()[facei];
+
+            bool found = false;
+            forAll(wallNormal_, wi)
+            {
+                if
+                (
+                    (nf & wallNormal_[wi]) > 1 - 1e-8
+                 && mag((cf - wallPoint_[wi]) & wallNormal_[wi]) < tol
+                )
+                {
+                    found = true;
+                    break;
+                }
+            }
+
+            if (!found)
+            {
+                wallPoint_.append(cf);
+                wallNormal_.append(nf);
+
+                Info<< typeName << ": wall plane of patch " << pp.name()
+                    << " through " << cf << ", normal " << nf << endl;
+            }
+
+            if (wallNormal_.size() > maxPlanes)
+            {
+                FatalIOErrorInFunction(dict)
+                    << "walls planes: the wall patches have more than "
+                    << maxPlanes << " distinct planes (patch " << pp.name()
+                    << " is curved?)." << nl
+                    << "    The engine treats walls as infinite planes of a"
+                    << " convex domain: use walls none, or pairCollision"
+                    << " with a wall model." << exit(FatalIOError);
+            }
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::GranularCollision<CloudType>::buildList()
+{
+    const label n = x_.size();
+
+    // Histories of the touching pairs of the old list (indices are stable
+    // within a fluid step), and those waiting from the parcels' records
+    std::unordered_map<std::uint64_t, vector> oldXi;
+    oldXi.swap(pendingXi_);
+    for (label i = 0; i + 1 < first_.size(); ++i)
+    {
+        for (label k = first_[i]; k < first_[i+1]; ++k)
+        {
+            if (magSqr(xi_[k]) > 0)
+            {
+                oldXi[pairKey(i, nbr_[k])] = xi_[k];
+            }
+        }
+    }
+
+    first_.setSize(n + 1);
+    first_[0] = 0;
+    nbr_.clear();
+    xi_.clear();
+    xBuild_ = x_;
+    ++nBuilds_;
+
+    if (n == 0)
+    {
+        return;
+    }
+
+    scalar rMax = 0;
+    boundBox bb(x_[0], x_[0]);
+    for (label i = 0; i < n; ++i)
+    {
+        rMax = max(rMax, r_[i]);
+        bb.add(x_[i]);
+    }
+
+    // Bins no smaller than the interaction range, and not more of them
+    // than a few per particle (keeps sparse clouds cheap)
+    const scalar range = 2*rMax + skin_;
+    const vector span(bb.span());
+    label nb[3];
+    for (direction d = 0; d < 3; ++d)
+    {
+        nb[d] = max(label(1), label(span[d]/range));
+    }
+    while (scalar(nb[0])*nb[1]*nb[2] > 8.0*n + 27)
+    {
+        for (direction d = 0; d < 3; ++d)
+        {
+            nb[d] = max(label(1), nb[d]/2);
+        }
+    }
+    const vector binSize
+    (
+        span.x()/nb[0] + VSMALL,
+        span.y()/nb[1] + VSMALL,
+        span.z()/nb[2] + VSMALL
+    );
+
+    auto binIndex = [&](const vector& x, label b[3])
+    {
+        const vector rel(x - bb.min());
+        b[0] = min(nb[0] - 1, max(label(0), label(rel.x()/binSize.x())));
+        b[1] = min(nb[1] - 1, max(label(0), label(rel.y()/binSize.y())));
+        b[2] = min(nb[2] - 1, max(label(0), label(rel.z()/binSize.z())));
+    };
+
+    binHead_.setSize(nb[0]*nb[1]*nb[2]);
+    binHead_ = -1;
+    binNext_.setSize(n);
+    for (label i = n - 1; i >= 0; --i)
+    {
+        label b[3];
+        binIndex(x_[i], b);
+        const label bi = b[0] + nb[0]*(b[1] + nb[1]*b[2]);
+        binNext_[i] = binHead_[bi];
+        binHead_[bi] = i;
+    }
+
+    for (label i = 0; i < n; ++i)
+    {
+        label b[3];
+        binIndex(x_[i], b);
+
+        for (label bz = max(0, b[2] - 1); bz <= min(nb[2] - 1, b[2] + 1); ++bz)
+        {
+            for
+            (
+                label by = max(0, b[1] - 1);
+                by <= min(nb[1] - 1, b[1] + 1);
+                ++by
+            )
+            {
+                for
+                (
+                    label bx = max(0, b[0] - 1);
+                    bx <= min(nb[0] - 1, b[0] + 1);
+                    ++bx
+                )
+                {
+                    const label bi = bx + nb[0]*(by + nb[1]*bz);
+                    for (label j = binHead_[bi]; j >= 0; j = binNext_[j])
+                    {
+                        if (j <= i)
+                        {
+                            continue;
+                        }
+                        const scalar cut = r_[i] + r_[j] + skin_;
+                        if (magSqr(x_[i] - x_[j]) < cut*cut)
+                        {
+                            nbr_.append(j);
+                            const auto it = oldXi.find(pairKey(i, j));
+                            xi_.append(it == oldXi.end() ? Zero : it->second);
+                        }
+                    }
+                }
+            }
+        }
+        first_[i+1] = nbr_.size();
+    }
+}
+
+
+template<class CloudType>
+Foam::label Foam::GranularCollision<CloudType>::evaluateForces
+(
+    const scalar dt
+)
+{
+    const label n = x_.size();
+    const label nW = wallPoint_.size();
+    label nContacts = 0;
+
+    for (label i = 0; i < n; ++i)
+    {
+        F_[i] = Ffluid_[i];
+        T_[i] = Zero;
+    }
+
+    // The law's coefficients without the cohesion, which depends on the
+    // pair's alpha (eqs. 15-16, the same pure function as parameters())
+    contactLaws::contactParameters par = coeffs_.parameters(0, 0);
+    const scalar omegaWet = coeffs_.omegaWet();
+    const scalar omegaDry = coeffs_.omegaDry();
+
+    for (label i = 0; i < n; ++i)
+    {
+        const vector xI(x_[i]);
+        const scalar rI = r_[i];
+        vector FI(Zero);
+        vector TI(Zero);
+
+        for (label k = first_[i]; k < first_[i+1]; ++k)
+        {
+            const label j = nbr_[k];
+            const scalar rSum = rI + r_[j];
+
+            // Cheap reject before the full geometry
+            if (magSqr(xI - x_[j]) >= rSum*rSum)
+            {
+                // The law clears the history of a pair apart
+                xi_[k] = Zero;
+                continue;
+            }
+
+            const contactLaws::contactGeometry g =
+                contactLaws::makeContactGeometry
+                (
+                    xI, x_[j], rI, r_[j], v_[i], v_[j], w_[i], w_[j]
+                );
+
+            par.omega = contactLaws::effectiveCohesion
+            (
+                alpha_[i], alpha_[j], omegaWet, omegaDry
+            );
+
+            const contactLaws::contactForce cf =
+                contactLaws::granularContact(g, par, dt, xi_[k]);
+
+            if (g.h > 0)
+            {
+                ++nContacts;
+            }
+
+            const vector Fij(cf.total());
+            FI += Fij;
+            F_[j] -= Fij;
+
+            // Both contact arms point from the centre to the contact plane
+            TI += (-g.rI*g.n) ^ cf.Ft;
+            T_[j] += (-g.rJ*g.n) ^ cf.Ft;
+        }
+
+        F_[i] += FI;
+        T_[i] += TI;
+    }
+
+    if (nW)
+    {
+        const granularContactCoeffs& wc = wallCoeffsPtr_();
+
+        for (label i = 0; i < n; ++i)
+        {
+            for (label wi = 0; wi < nW; ++wi)
+            {
+                vector& xi = wallXi_[i*nW + wi];
+                const scalar d = (x_[i] - wallPoint_[wi]) & wallNormal_[wi];
+
+                if (d >= r_[i])
+                {
+                    xi = Zero;
+                    continue;
+                }
+
+                const contactLaws::contactGeometry g =
+                    contactLaws::makeWallContactGeometry
+                    (
+                        x_[i],
+                        x_[i] - d*wallNormal_[wi],
+                        r_[i],
+                        v_[i],
+                        w_[i],
+                        Zero
+                    );
+
+                const contactLaws::contactForce cf =
+                    contactLaws::granularContact
+                    (
+                        g,
+                        wc.parameters(alpha_[i], alpha_[i]),
+                        dt,
+                        xi
+                    );
+
+                F_[i] += cf.total();
+                T_[i] += (-r_[i]*g.n) ^ cf.Ft;
+            }
+        }
+    }
+
+    return nContacts;
+}
+
+
+template<class CloudType>
+Foam::label Foam::GranularCollision<CloudType>::nSubSteps
+(
+    const scalar deltaT
+) const
+{
+    const cloudExtremes ext(this->owner());
+
+    if (!ext.any)
+    {
+        return 1;
+    }
+
+    const scalar time = this->owner().db().time().value();
+
+    // The same choice as granularContact (smallest pair, m* = m/2,
+    // rBar = r/2, twice the largest surface speed), so both paths use the
+    // same collision step
+    label n = coeffs_.nSubCycles
+    (
+        typeName,
+        time,
+        deltaT,
+        0.5*ext.mMin,
+        0.5*ext.rMin,
+        2*ext.vMax,
+        ext.rMin,
+        ext.rhoMax
+    );
+
+    if (wallCoeffsPtr_.valid() && wallPoint_.size())
+    {
+        n = max
+        (
+            n,
+            wallCoeffsPtr_->nSubCycles
+            (
+                typeName + "(walls)",
+                time,
+                deltaT,
+                ext.mMin,
+                ext.rMin,
+                ext.vMax,
+                ext.rMin,
+                ext.rhoMax
+            )
+        );
+    }
+
+    return min(max(n, minSubSteps_), maxSubSteps_);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::GranularCollision<CloudType>::GranularCollision
+(
+    const dictionary& dict,
+    CloudType& owner
+)
+:
+    CollisionModel<CloudType>(dict, owner, typeName),
+    coeffs_(this->coeffDict()),
+    wallCoeffsPtr_(),
+    skin_
+    (
+        sprayGranule::readScalarInRangeOrDefault
+        (
+            this->coeffDict(), "skin", -1, 0, false, GREAT, true,
+            "skin > 0 (Verlet skin [m])"
+        )
+    ),
+    minSubSteps_
+    (
+        label
+        (
+            sprayGranule::readScalarInRangeOrDefault
+            (
+                this->coeffDict(), "minSubSteps", 1, 1, true, labelMax, true,
+                "minSubSteps >= 1"
+            )
+        )
+    ),
+    maxSubSteps_
+    (
+        label
+        (
+            sprayGranule::readScalarInRangeOrDefault
+            (
+                this->coeffDict(), "maxSubSteps", 1000000, 1, true,
+                labelMax, true, "maxSubSteps >= 1"
+            )
+        )
+    ),
+    nBuilds_(0),
+    nSubSteps_(0),
+    nParticleSteps_(0),
+    demTime_(0)
+{
+    checkSerial();
+
+    if (maxSubSteps_ < minSubSteps_)
+    {
+        FatalIOErrorInFunction(this->coeffDict())
+            << "maxSubSteps = " << maxSubSteps_ << " < minSubSteps = "
+            << minSubSteps_ << " in dictionary "
+            << this->coeffDict().name() << exit(FatalIOError);
+    }
+
+    setWalls(this->coeffDict());
+}
+
+
+template<class CloudType>
+Foam::GranularCollision<CloudType>::GranularCollision
+(
+    const GranularCollision<CloudType>& cm
+)
+:
+    CollisionModel<CloudType>(cm),
+    coeffs_(cm.coeffs_),
+    wallCoeffsPtr_
+    (
+        cm.wallCoeffsPtr_.valid()
+      ? new granularContactCoeffs(cm.wallCoeffsPtr_())
+      : nullptr
+    ),
+    skin_(cm.skin_),
+    minSubSteps_(cm.minSubSteps_),
+    maxSubSteps_(cm.maxSubSteps_),
+    wallPoint_(cm.wallPoint_),
+    wallNormal_(cm.wallNormal_),
+    nBuilds_(0),
+    nSubSteps_(0),
+    nParticleSteps_(0),
+    demTime_(0)
+{}
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::GranularCollision<CloudType>::~GranularCollision()
+{
+    if (nSubSteps_ > 0)
+    {
+        Info<< typeName << ": " << nSubSteps_ << " sub-steps, "
+            << nParticleSteps_ << " particle-steps in " << demTime_
+            << " s of DEM: " << nParticleSteps_/(demTime_ + VSMALL)
+            << " particle-steps/s; " << nBuilds_ << " list builds" << endl;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::label Foam::GranularCollision<CloudType>::nSubCycles() const
+{
+    // CollidingCloud::motion calls this once per fluid step before it
+    // tracks: the only point at which the start state can be taken
+    checkSerial();
+
+    CloudType& cloud = const_cast<CloudType&>(this->owner());
+
+    start_.clear();
+    start_.reserve(cloud.size());
+
+    for (parcelType& p : cloud)
+    {
+        start_[key(p.origProc(), p.origId())] =
+            startState{p.position(), p.U(), p.omega()};
+
+        // The leapfrog half-steps of CollidingParcel::move must not act:
+        // the DEM integrates the contact forces itself
+        p.f() = Zero;
+        p.torque() = Zero;
+    }
+
+    return 1;
+}
+
+
+template<class CloudType>
+void Foam::GranularCollision<CloudType>::collide()
+{
+    const auto tStart = std::chrono::steady_clock::now();
+
+    CloudType& cloud = this->owner();
+    const scalar deltaT = cloud.db().time().deltaTValue();
+    const label n = cloud.size();
+    const label nW = wallPoint_.size();
+
+    // 1. Gather, restarting each particle from its start state
+
+    x_.setSize(n);
+    v_.setSize(n);
+    w_.setSize(n);
+    F_.setSize(n);
+    T_.setSize(n);
+    Ffluid_.setSize(n);
+    r_.setSize(n);
+    invM_.setSize(n);
+    invI_.setSize(n);
+    alpha_.setSize(n);
+    wallXi_.setSize(n*nW);
+    wallXi_ = Zero;
+
+    List<parcelType*> parcels(n);
+    std::unordered_map<std::uint64_t, label> index;
+    index.reserve(n);
+
+    scalar dMax = 0;
+    label nNew = 0;
+    {
+        label i = 0;
+        for (parcelType& p : cloud)
+        {
+            parcels[i] = &p;
+            const scalar m = p.mass();
+            const std::uint64_t k = key(p.origProc(), p.origId());
+            const auto it = start_.find(k);
+
+            if (it != start_.end())
+            {
+                x_[i] = it->second.x;
+                v_[i] = it->second.U;
+                w_[i] = it->second.omega;
+
+                // The ParticleForces' impulse of the one tracking step
+                // (the same the fluid received through UTrans), as a force
+                // held over the step
+                Ffluid_[i] = m*(p.U() - it->second.U)/deltaT;
+            }
+            else
+            {
+                // Not seen by nSubCycles(): start where it is
+                x_[i] = p.position();
+                v_[i] = p.U();
+                w_[i] = p.omega();
+                Ffluid_[i] = Zero;
+                ++nNew;
+            }
+
+            r_[i] = 0.5*p.d();
+            invM_[i] = 1/m;
+            invI_[i] = 1/p.momentOfInertia();
+            alpha_[i] = parcelAlpha(p);
+            dMax = max(dMax, p.d());
+            index[k] = i;
+            ++i;
+        }
+    }
+
+    if (nNew)
+    {
+        WarningInFunction
+            << nNew << " parcels had no start state (not present when"
+            << " nSubCycles() was called): integrated from their tracked"
+            << " position" << endl;
+    }
+
+    if (skin_ <= 0)
+    {
+        skin_ = 0.1*dMax;
+    }
+
+    // 2. Tangential histories from the collision records (granularContact's
+    // convention: the record of i about j holds xi with I = i)
+    pendingXi_.clear();
+    first_.clear();
+    for (label i = 0; i < n; ++i)
+    {
+        const parcelType& p = *parcels[i];
+
+        for (const auto& rec : p.collisionRecords().pairRecords())
+        {
+            const auto it =
+                index.find(key(rec.origProcOfOther(), rec.origIdOfOther()));
+
+            if (it == index.end())
+            {
+                continue;
+            }
+            const label j = it->second;
+            if (i < j)
+            {
+                pendingXi_[pairKey(i, j)] = rec.collisionData();
+            }
+            else if (!pendingXi_.count(pairKey(j, i)))
+            {
+                pendingXi_[pairKey(j, i)] = -rec.collisionData();
+            }
+        }
+
+        if (nW)
+        {
+            for (const auto& rec : p.collisionRecords().wallRecords())
+            {
+                const vector pRel(rec.pRel());
+                for (label wi = 0; wi < nW; ++wi)
+                {
+                    if ((pRel & wallNormal_[wi]) < -0.5*mag(pRel))
+                    {
+                        wallXi_[i*nW + wi] = rec.collisionData();
+                    }
+                }
+            }
+        }
+    }
+
+    // 3. The sub-steps: velocity Verlet on the arrays
+
+    const label nSub = nSubSteps(deltaT);
+    const scalar h = deltaT/nSub;
+    const scalar halfSkinSqr = sqr(0.5*skin_);
+    const label nBuilds0 = nBuilds_;
+
+    buildList();
+    evaluateForces(0);
+
+    label nContacts = 0;
+    for (label s = 0; s < nSub; ++s)
+    {
+        bool rebuild = false;
+        for (label i = 0; i < n; ++i)
+        {
+            v_[i] += (0.5*h*invM_[i])*F_[i];
+            w_[i] += (0.5*h*invI_[i])*T_[i];
+            x_[i] += h*v_[i];
+
+            if (magSqr(x_[i] - xBuild_[i]) > halfSkinSqr)
+            {
+                rebuild = true;
+            }
+        }
+
+        if (rebuild)
+        {
+            buildList();
+        }
+
+        nContacts = evaluateForces(h);
+
+        for (label i = 0; i < n; ++i)
+        {
+            v_[i] += (0.5*h*invM_[i])*F_[i];
+            w_[i] += (0.5*h*invI_[i])*T_[i];
+        }
+    }
+
+    // 4. Write back: position, velocity, rotation, records
+
+    label nStopped = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        parcelType& p = *parcels[i];
+
+        // The short move from the tracked to the DEM position; the step
+        // fraction is left alone (fraction 0)
+        const vector delta(x_[i] - p.position());
+        if (magSqr(delta) > 0)
+        {
+            p.track(delta, 0);
+            if (p.onBoundaryFace())
+            {
+                ++nStopped;
+            }
+        }
+
+        const scalar m = 1/invM_[i];
+        const vector Fc(F_[i] - Ffluid_[i]);
+
+        // CollidingParcel::move adds half a fluid step of f/m and torque
+        // after collide(): offset it so that the parcel ends with the DEM
+        // velocity and angular momentum exactly
+        p.f() = Fc;
+        p.torque() = T_[i];
+        p.U() = v_[i] - (0.5*deltaT/m)*Fc;
+        p.angularMomentum() = w_[i]/invI_[i] - 0.5*deltaT*T_[i];
+
+        // Drop all old records (two updates: the first clears the
+        // accessed flags, the second deletes everything)
+        p.collisionRecords().update();
+        p.collisionRecords().update();
+    }
+
+    for (label i = 0; i < n; ++i)
+    {
+        parcelType& pI = *parcels[i];
+
+        for (label k = first_[i]; k < first_[i+1]; ++k)
+        {
+            const label j = nbr_[k];
+            const scalar rSum = r_[i] + r_[j];
+            if (magSqr(x_[i] - x_[j]) >= rSum*rSum)
+            {
+                continue;
+            }
+            parcelType& pJ = *parcels[j];
+
+            pI.collisionRecords().matchPairRecord
+            (
+                pJ.origProc(),
+                pJ.origId()
+            ).collisionData() = xi_[k];
+
+            pJ.collisionRecords().matchPairRecord
+            (
+                pI.origProc(),
+                pI.origId()
+            ).collisionData() = -xi_[k];
+        }
+
+        for (label wi = 0; wi < nW; ++wi)
+        {
+            const scalar d = (x_[i] - wallPoint_[wi]) & wallNormal_[wi];
+            if (d < r_[i])
+            {
+                pI.collisionRecords().matchWallRecord
+                (
+                    -d*wallNormal_[wi],
+                    r_[i]
+                ).collisionData() = wallXi_[i*nW + wi];
+            }
+        }
+    }
+
+    if (nStopped)
+    {
+        WarningInFunction
+            << nStopped << " parcels hit a boundary face on the way to"
+            << " their DEM position" << endl;
+    }
+
+    start_.clear();
+
+    const scalar elapsed =
+        std::chrono::duration<scalar>
+        (
+            std::chrono::steady_clock::now() - tStart
+        ).count();
+
+    demTime_ += elapsed;
+    nSubSteps_ += nSub;
+    nParticleSteps_ += scalar(n)*nSub;
+
+    Info<< "    " << typeName << ": " << nSub << " sub-steps of " << h
+        << " s, " << nContacts << " contacts, "
+        << nBuilds_ - nBuilds0 << " list builds, "
+        << scalar(n)*nSub/(elapsed + VSMALL) << " particle-steps/s" << endl;
+}
+
+
+// ************************************************************************* //

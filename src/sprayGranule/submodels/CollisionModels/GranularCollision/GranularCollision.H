@@ -1,0 +1,317 @@
+/*---------------------------------------------------------------------------*\
+  sprayGranuleFoam: drying of a single droplet of ceramic suspension
+  Copyright (C) 2026 sprayGranuleFoam developers
+  License: GNU General Public License v3 or later (see LICENSE)
+
+Class
+    Foam::GranularCollision
+
+Group
+    grpLagrangianIntermediateCollisionSubModels
+
+Description
+    Fast DEM engine for the contact law of section 2.2 of Breinlinger et al.
+    (2015) (eqs. 7-10, 15-16): the same pure functions of contactLaws/ as the
+    pair model granularContact, evaluated on contiguous arrays instead of
+    through PairCollision's interaction lists and barycentric positions.
+
+    One fluid step of the cloud (CollidingCloud::motion) with this model:
+    -# nSubCycles(), which motion calls before any tracking, records every
+       parcel's start state (position, velocity, angular velocity) under its
+       identity (origProc, origId), zeroes f and torque so that the leapfrog
+       half-steps of CollidingParcel::move do nothing, and returns 1: the
+       stock sub-cycling is not used;
+    -# the parcels are tracked once through the mesh with their start
+       velocity; KinematicParcel::calc applies the ParticleForces (gravity,
+       drag, capillary, ...) to U and deposits the matching momentum in
+       UTrans, so the fluid coupling is the stock one;
+    -# collide() gathers the parcels into arrays, takes the fluid force of
+       each as F_fluid = m (U_tracked - U_start)/dt (exactly the impulse the
+       coupling gave the fluid, held constant over the step), restarts each
+       particle from its start state and runs all the DEM sub-steps on the
+       arrays (velocity Verlet, the contact forces of the law plus
+       F_fluid), with a Verlet neighbour list built on a cell list and
+       rebuilt only when a particle moved more than half the skin;
+    -# every parcel is then moved by the small difference between the DEM
+       end position and its tracked position (particle::track with zero
+       step fraction: the same cell or a neighbour), gets the DEM velocity
+       and angular momentum, and its collision records receive the
+       tangential histories of its current contacts (with granularContact's
+       convention: A's record about B holds xi_AB, B's holds -xi_AB), so a
+       restart, or a switch to pairCollision + granularContact, keeps them.
+    f and torque keep the last sub-step's contact force and torque for
+    output; U and the angular momentum are offset by minus the half-step
+    that CollidingParcel::move applies after collide(), so that the parcel
+    ends the fluid step with the DEM velocity exactly.
+
+    Why this hook: CollidingCloud::motion tracks before it calls collide(),
+    so the DEM cannot run before the one tracking step of the fluid step.
+    Tracking with the start velocity and correcting by a short track keeps
+    the coupling of the stock parcel (drag against the carrier, UTrans) and
+    puts the parcel where the DEM says. The cost is one short track per
+    parcel per fluid step, against one full track plus an interaction-list
+    pass per sub-step in the stock path.
+
+    Tangential histories live per neighbour-list entry and are carried
+    across list rebuilds by a hash on the pair; between fluid steps they
+    live in the parcels' collision records. Walls are infinite planes taken
+    from the mesh's flat wall patches (walls planes), or none; their
+    history lives in the parcels' wall records, keyed like granularWall's.
+
+    The sub-step count is the same as granularContact's (the Hertz contact
+    time of the smallest pair at the largest relative surface speed, with
+    the cohesive-well speed as a floor; see granularContactCoeffs), so the
+    engine and the stock path use the same collision step, bounded by
+    minSubSteps and maxSubSteps.
+
+    Differences to the stock path: the fluid forces are frozen over a
+    fluid step (the stock path re-evaluates them every sub-cycle);
+    forceRampTime is not supported; a parcel injected during the step is
+    integrated over the whole step. Serial only: in parallel runs the
+    engine stops with a FatalError (use pairCollision there).
+
+    One parcel is one particle (nParticle is ignored), radius d/2.
+
+Usage
+    In constant/<cloud>Properties:
+    \verbatim
+    subModels
+    {
+        collisionModel granularCollision;
+
+        granularCollisionCoeffs
+        {
+            E           1e7;    // Young's modulus [Pa]
+            nu          0.3;    // Poisson's ratio [-]
+            gamma       0.3;    // normal damping, eq. 8 [Pa s]
+            kappa       1e3;    // tangential stiffness, eq. 10 [N/m]
+            mu          2;      // friction coefficient [-]
+            omegaWet    20e3;   // omega_i in the liquid [N/m^2]
+            omegaDry    150e3;  // omega_o outside [N/m^2]
+            collisionResolutionSteps 50;  // optional
+
+            skin        2e-6;   // Verlet skin [m] (optional)
+            minSubSteps 1;      // optional
+            maxSubSteps 100000; // optional
+            walls       none;   // or planes
+            wallCoeffs          // optional, walls planes only
+            {
+                // the same keywords as above; default: the pair values
+            }
+        }
+    }
+    \endverbatim
+
+    \table
+        Property    | Description                          | Required | Default
+        E, nu, gamma, kappa, mu, omegaWet, omegaDry | the law's coefficients, as granularContactCoeffs | yes |
+        collisionResolutionSteps | steps per Hertz contact time | no | 50
+        skin        | Verlet skin [m], > 0                 | no  | 0.1 d_max
+        minSubSteps | fewest DEM sub-steps per fluid step  | no  | 1
+        maxSubSteps | most DEM sub-steps per fluid step    | no  | 1000000
+        walls       | none or planes (flat wall patches)   | no  | none
+        wallCoeffs  | particle-wall coefficients           | no  | the pair ones
+    \endtable
+
+SourceFiles
+    GranularCollision.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef GranularCollision_H
+#define GranularCollision_H
+
+#include "CollisionModel.H"
+#include "granularContactCoeffs.H"
+#include "DynamicList.H"
+#include <unordered_map>
+#include <cstdint>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class GranularCollision Declaration
+\*---------------------------------------------------------------------------*/
+
+template<class CloudType>
+class GranularCollision
+:
+    public CollisionModel<CloudType>
+{
+    // Private types
+
+        typedef typename CloudType::parcelType parcelType;
+
+        //- Start state of a parcel at the beginning of the fluid step
+        struct startState
+        {
+            vector x;
+            vector U;
+            vector omega;
+        };
+
+
+    // Private data
+
+        //- The law's checked coefficients (pairs)
+        granularContactCoeffs coeffs_;
+
+        //- The particle-wall coefficients (walls planes)
+        autoPtr<granularContactCoeffs> wallCoeffsPtr_;
+
+        //- Verlet skin [m]; <= 0 until set from the largest diameter
+        scalar skin_;
+
+        //- Bounds of the sub-step count
+        label minSubSteps_;
+        label maxSubSteps_;
+
+        //- Wall planes: a point and the unit normal into the domain
+        DynamicList<point> wallPoint_;
+        DynamicList<vector> wallNormal_;
+
+        //- Start states by identity, recorded in nSubCycles()
+        mutable std::unordered_map<std::uint64_t, startState> start_;
+
+
+        // Arrays of the current fluid step (index = parcel order)
+
+            //- Particle state
+            DynamicList<vector> x_;
+            DynamicList<vector> v_;
+            DynamicList<vector> w_;
+            DynamicList<vector> F_;
+            DynamicList<vector> T_;
+            DynamicList<vector> Ffluid_;
+            DynamicList<scalar> r_;
+            DynamicList<scalar> invM_;
+            DynamicList<scalar> invI_;
+            DynamicList<scalar> alpha_;
+
+            //- Positions at the last list build
+            DynamicList<vector> xBuild_;
+
+            //- Verlet list in compressed rows: neighbours j > i of i are
+            //  nbr_[first_[i]] .. nbr_[first_[i+1]-1]
+            DynamicList<label> first_;
+            DynamicList<label> nbr_;
+
+            //- Tangential history of each list entry (law's xi, I = i)
+            DynamicList<vector> xi_;
+
+            //- Wall histories, nWalls per particle
+            DynamicList<vector> wallXi_;
+
+            //- Cell list: head of each bin and the next particle in it
+            DynamicList<label> binHead_;
+            DynamicList<label> binNext_;
+
+            //- Histories waiting for the first list build (from records)
+            std::unordered_map<std::uint64_t, vector> pendingXi_;
+
+
+        // Statistics
+
+            //- Number of list builds in the run
+            label nBuilds_;
+
+            //- Sub-steps done in the run
+            label nSubSteps_;
+
+            //- Particle-steps done in the run
+            scalar nParticleSteps_;
+
+            //- CPU time spent in the arrays [s]
+            scalar demTime_;
+
+
+    // Private Member Functions
+
+        //- Identity key of a parcel
+        static std::uint64_t key(const label proc, const label id)
+        {
+            return
+                (std::uint64_t(std::uint32_t(proc)) << 32)
+              | std::uint64_t(std::uint32_t(id));
+        }
+
+        //- Key of the pair of particle indices i < j
+        static std::uint64_t pairKey(const label i, const label j)
+        {
+            return (std::uint64_t(i) << 32) | std::uint64_t(j);
+        }
+
+        //- Stop in parallel runs (no halo exchange yet)
+        void checkSerial() const;
+
+        //- Read walls: planes from the mesh's flat wall patches
+        void setWalls(const dictionary& coeffDict);
+
+        //- Build the Verlet list, carrying the histories over
+        void buildList();
+
+        //- Contact forces and torques at the current state; the history
+        //  advances by dt (0: evaluate only)
+        label evaluateForces(const scalar dt);
+
+        //- Sub-steps for the fluid step deltaT
+        label nSubSteps(const scalar deltaT) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("granularCollision");
+
+
+    // Constructors
+
+        //- Construct from components
+        GranularCollision(const dictionary& dict, CloudType& owner);
+
+        //- Construct copy
+        GranularCollision(const GranularCollision<CloudType>& cm);
+
+        //- Construct and return a clone
+        virtual autoPtr<CollisionModel<CloudType>> clone() const
+        {
+            return autoPtr<CollisionModel<CloudType>>
+            (
+                new GranularCollision<CloudType>(*this)
+            );
+        }
+
+
+    //- Destructor
+    virtual ~GranularCollision();
+
+
+    // Member Functions
+
+        //- Record the start state of the fluid step and return 1: the
+        //  sub-steps are done inside collide()
+        virtual label nSubCycles() const;
+
+        //- All the DEM sub-steps of the fluid step, then the write-back
+        virtual void collide();
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "GranularCollision.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
