@@ -1,0 +1,251 @@
+/*---------------------------------------------------------------------------*\
+  sprayGranuleFoam: drying of a single droplet of ceramic suspension
+  Copyright (C) 2026 sprayGranuleFoam developers
+  License: GNU General Public License v3 or later (see LICENSE)
+
+Description
+    Voronoi cells of particle centres with voro++ (Debian voro++-dev),
+    clipped by a convex wall.
+
+    voro++ applies a container's walls to every cell before the neighbour
+    cuts, which for a hull of thousands of planes costs O(N*F). Here the
+    cells are computed in a plain box and the wall planes are applied
+    afterwards, and only to cells that can reach them: a cell whose
+    farthest vertex is closer to its particle than the distance from the
+    particle to the wall cannot be cut. The distance is bounded below by
+    R_in - |x - c|, R_in the radius of the largest ball about c inside the
+    wall, so deep cells skip the plane loop entirely.
+
+\*---------------------------------------------------------------------------*/
+
+#include "granuleGeometry.H"
+#include "boundBox.H"
+#include "error.H"
+
+#include <functional>
+#include <voro++/voro++.hh>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace
+{
+
+//- Applies the wall to the cell of the particle at x. Sets wasCut when the
+//  wall removed volume; returns false when it removed the whole cell.
+typedef std::function<bool(voro::voronoicell&, const point&, bool& wasCut)>
+    wallCutter;
+
+
+granuleGeometry::voronoiResult computeCells
+(
+    const UList<point>& centres,
+    const boundBox& box,
+    const wallCutter& cutWall
+)
+{
+    const label n = centres.size();
+
+    granuleGeometry::voronoiResult res;
+    res.volume.setSize(n, 0);
+    res.boundary.setSize(n, false);
+
+    if (n == 0)
+    {
+        return res;
+    }
+
+    // About five particles per block: voro++'s recommended occupancy
+    const vector span = box.span();
+    const scalar blockLength =
+        std::cbrt(max(span.x()*span.y()*span.z(), VSMALL)*5.0/n);
+    const int nx = max(1, int(span.x()/blockLength));
+    const int ny = max(1, int(span.y()/blockLength));
+    const int nz = max(1, int(span.z()/blockLength));
+
+    voro::container con
+    (
+        box.min().x(), box.max().x(),
+        box.min().y(), box.max().y(),
+        box.min().z(), box.max().z(),
+        nx, ny, nz,
+        false, false, false,
+        8
+    );
+
+    forAll(centres, i)
+    {
+        const point& p = centres[i];
+        con.put(int(i), p.x(), p.y(), p.z());
+    }
+
+    voro::c_loop_all loop(con);
+    voro::voronoicell cell;
+    if (loop.start())
+    {
+        do
+        {
+            if (con.compute_cell(cell, loop))
+            {
+                const label id = loop.pid();
+                double x, y, z;
+                loop.pos(x, y, z);
+                bool wasCut = false;
+                const bool kept = cutWall(cell, point(x, y, z), wasCut);
+                res.volume[id] = kept ? cell.volume() : 0;
+                res.boundary[id] = wasCut;
+            }
+        } while (loop.inc());
+    }
+
+    res.nBoundary = 0;
+    for (const bool b : res.boundary)
+    {
+        if (b)
+        {
+            ++res.nBoundary;
+        }
+    }
+
+    return res;
+}
+
+
+//- Apply the plane n.x = offset (n unit, outward) to the cell of the
+//  particle at x. Returns false when the cut removed the cell.
+inline bool cutPlane
+(
+    voro::voronoicell& cell,
+    const point& x,
+    const vector& n,
+    const scalar offset,
+    bool& wasCut
+)
+{
+    const scalar dist = offset - (n & x);
+    if (sqr(dist) >= cell.max_radius_squared())
+    {
+        return true;
+    }
+    const scalar v0 = cell.volume();
+
+    // voro++ cuts with the plane r.n = rsq/2, r relative to the particle
+    if (!cell.nplane(n.x(), n.y(), n.z(), 2*dist, -1))
+    {
+        wasCut = true;
+        return false;
+    }
+    if (cell.volume() < v0*(1 - 1e-12))
+    {
+        wasCut = true;
+    }
+    return true;
+}
+
+
+//- A box around the centres with room for the wall's outward shift
+boundBox containingBox(const UList<point>& centres, const boundBox& wallBox)
+{
+    boundBox box(centres, false);
+    box.add(wallBox);
+    const scalar margin = 1e-3*max(mag(box.span()), SMALL);
+    box.min() -= vector::one*margin;
+    box.max() += vector::one*margin;
+    return box;
+}
+
+} // End anonymous namespace
+} // End namespace Foam
+
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+Foam::granuleGeometry::voronoiResult Foam::granuleGeometry::voronoiCells
+(
+    const UList<point>& centres,
+    const convexHull& wall
+)
+{
+    // Largest ball about the centres' mean that the wall contains
+    point c(Zero);
+    for (const point& p : centres)
+    {
+        c += p;
+    }
+    c /= max(centres.size(), 1);
+    const scalar rIn = wall.insideDistance(c);
+
+    // The hull's vertices bound it
+    const boundBox wallBox(wall.points, false);
+
+    return computeCells
+    (
+        centres,
+        containingBox(centres, wallBox),
+        [&](voro::voronoicell& cell, const point& x, bool& wasCut)
+        {
+            const scalar rCell = sqrt(cell.max_radius_squared());
+            if (rIn - mag(x - c) > rCell)
+            {
+                return true;
+            }
+            forAll(wall.normals, facei)
+            {
+                if
+                (
+                    !cutPlane
+                    (
+                        cell, x, wall.normals[facei], wall.offsets[facei],
+                        wasCut
+                    )
+                )
+                {
+                    return false;
+                }
+            }
+            return true;
+        }
+    );
+}
+
+
+Foam::granuleGeometry::voronoiResult Foam::granuleGeometry::voronoiCells
+(
+    const UList<point>& centres,
+    const point& sphereCentre,
+    const scalar sphereRadius
+)
+{
+    const boundBox wallBox
+    (
+        sphereCentre - vector::one*sphereRadius,
+        sphereCentre + vector::one*sphereRadius
+    );
+
+    // As voro++'s wall_sphere: one plane per cell, tangent to the sphere
+    // where the ray from its centre through the particle meets it. The cells
+    // then tile a polyhedron slightly larger than the sphere.
+    return computeCells
+    (
+        centres,
+        containingBox(centres, wallBox),
+        [&](voro::voronoicell& cell, const point& x, bool& wasCut)
+        {
+            const vector d = x - sphereCentre;
+            const scalar md = mag(d);
+            if (md < VSMALL)
+            {
+                return true;
+            }
+            const vector n = d/md;
+            return cutPlane
+            (
+                cell, x, n, sphereRadius + (n & sphereCentre), wasCut
+            );
+        }
+    );
+}
+
+
+// ************************************************************************* //
