@@ -44,13 +44,26 @@ Z0 = 43e-6
 # Running and reading cases
 # --------------------------------------------------------------------------
 
-def run_case(case, particles, endTime, deltaT, np_=1, **coeffs):
-    """Make, mesh and run a case; return the wall-clock time of the solver."""
+def run_case(case, particles, endTime, deltaT, np_=1, cluster=None,
+             **coeffs):
+    """Make, mesh and run a case; return the wall-clock time of the solver.
+
+    particles: ((x, y, z), (u, v, w), d) triples, one injector each;
+    cluster: optional list of positions injected at rest by the first
+    injector instead of its single particle."""
     parts = ';'.join('%r,%r,%r:%r,%r,%r:%r' % (tuple(x) + tuple(u) + (d,))
                      for x, u, d in particles)
     args = [case, 'sprayGranuleFoam', repr(endTime), repr(deltaT), parts]
     args += ['%s=%s' % (k, v) for k, v in coeffs.items()]
     makeCase.make(*args)
+    if cluster:
+        with open(os.path.join(case, 'constant', 'positions0'), 'w') as f:
+            f.write('FoamFile\n{\n    version 2.0;\n    format ascii;\n'
+                    '    class vectorField;\n    object positions0;\n}\n\n'
+                    '%d\n(\n' % len(cluster))
+            for x in cluster:
+                f.write('(%r %r %r)\n' % tuple(x))
+            f.write(')\n')
     with open(os.path.join(case, 'log.blockMesh'), 'w') as log:
         subprocess.run(['blockMesh', '-case', case], stdout=log,
                        stderr=subprocess.STDOUT, check=True)
@@ -199,7 +212,7 @@ def cohesive_rest(work, alpha, omegaWet, omegaDry, gamma=5.0):
     runtime = run_case(
         case, [((xa, Y0, Z0), (0, 0, 0), D), ((xb, Y0, Z0), (0, 0, 0), D)],
         3e-4, deltaT, GAMMA=gamma, OMEGAWET=omegaWet, OMEGADRY=omegaDry,
-        ALPHA=alpha, WRITEINTERVAL=50)
+        ALPHA='uniform %r' % alpha, WRITEINTERVAL=50)
     h = history(case)
     c = h[-1][1]
     hend = D - sep(c['positions'][0], c['positions'][1])
@@ -256,6 +269,52 @@ def rolling(work, v0=0.01, mu=0.3, kappa=1e3, steps=50):
     tMeet = v0 / -slope
     return dict(v=v, wr=w * R, v0=v0, keRatio=ke / ke0, tRoll=tRoll,
                 tMeet=tMeet, runtime=runtime, series=series, mu=mu, g=gEff)
+
+
+def agglomerate(work, np_):
+    """A cohesive, frictional, compressed cluster of 360 particles of 10 um
+    (lattice spacing 0.98 d, positions perturbed by up to 2% of d) across
+    the processor boundary at x = 100 um; the left half of the box is
+    liquid (alpha = 1), the right half gas, so pairs across the boundary
+    blend omega_wet and omega_dry from both particles' alpha.
+    Returns {lattice index: final position}, the particle count and the
+    run time."""
+    import random
+    rnd = random.Random(1)
+    d = 1e-5
+    a = 0.98 * d
+    n = (10, 6, 6)
+    c0 = [0.5 * BOX[0] - 0.5 * (n[0] - 1) * a, 50e-6 - 0.5 * (n[1] - 1) * a,
+          50e-6 - 0.5 * (n[2] - 1) * a]
+    lattice = []
+    for i in range(n[0]):
+        for j in range(n[1]):
+            for k in range(n[2]):
+                lattice.append(tuple(c0[m] + (i, j, k)[m] * a
+                                     + 0.02 * d * (rnd.random() - 0.5)
+                                     for m in range(3)))
+    alpha = 'nonuniform List<scalar> 16(%s)' % ' '.join(['1 1 0 0'] * 4)
+    case = os.path.join(work, 'agglomerate_np%d' % np_)
+    runtime = run_case(
+        case, [(lattice[0], (0, 0, 0), d)], 3e-5, 1e-6, np_=np_,
+        cluster=lattice, GAMMA=1.0, KAPPA=1e3, MU=0.5, OMEGAWET=2e4,
+        OMEGADRY=1.5e5, ALPHA=alpha, WRITEINTERVAL=10)
+    roots = ([case] if np_ == 1 else
+             [os.path.join(case, 'processor%d' % p) for p in range(np_)])
+    first, last = {}, {}
+    for root in roots:
+        tds = time_dirs(root)
+        for store, (t, name) in ((first, tds[0]), (last, tds[-1])):
+            c = read_cloud(root, name, fields=('origProcId', 'origId'))
+            for x, p, i in zip(c['positions'], c['origProcId'], c['origId']):
+                store[(p, i)] = x
+    # Identify each particle by its lattice site (it moves far less than
+    # the spacing over the first written steps)
+    final = {}
+    for key, x in first.items():
+        m = min(range(len(lattice)), key=lambda q: sep(lattice[q], x))
+        final[m] = last[key]
+    return final, len(last), runtime, lattice
 
 
 def bad_input(work):
@@ -524,6 +583,25 @@ def main():
         blend.append(dict(alpha=al, h=r['h'], heq=r['heq'], wet=wet, dry=dry))
         rep.check('wet/dry: overlap at alpha = %g (omega_eff = %g)'
                   % (al, r['omega']), r['h'], r['heq'], 0.01, 'm', r['runtime'])
+
+    # 6. Parallel: the agglomerate on 1 and on 2 processors
+    if not a.quick:
+        ser, nSer, tSer, n0 = agglomerate(work, 1)
+        par, nPar, tPar, _ = agglomerate(work, 2)
+        moved = max(sep(ser[m], n0[m]) for m in ser) / 1e-5
+        dev = max(sep(ser[m], par[m]) for m in ser if m in par) / 1e-5
+        N0 = len(n0)
+        ok = nSer == N0 and nPar == N0 and len(par) == N0 and dev < 1e-6
+        print('%s parallel agglomerate: %d/%d particles serial, %d/%d on 2 '
+              'processors, largest position difference %.3g d (tolerance '
+              '1e-6 d; particles moved up to %.3g d), run time %.2f s serial,'
+              ' %.2f s on 2'
+              % ('PASS' if ok else 'FAIL', nSer, N0, nPar, N0, dev, moved,
+                 tSer, tPar))
+        rep.failed += 0 if ok else 1
+        rep.record('agglomerate_particles_np2', nPar, N0, '-', tPar)
+        rep.record('agglomerate_maxDisplacement', moved, None, 'd', tSer)
+        rep.record('agglomerate_maxPositionDifference_np2', dev, 0, 'd', tPar)
 
     # Bad input: a FatalIOError naming the keyword and the file, or a warning
     for name, ok, detail in bad_input(work):
