@@ -228,6 +228,36 @@ TEST(intersectionArea, limits)
 }
 
 
+TEST(intersectionArea, wall)
+{
+    // The disc a plane cuts from a sphere: pi (r^2 - d^2), the limit of the
+    // sphere-sphere circle for an infinite second radius
+    EXPECT_NEAR(wallIntersectionArea(1, 0.6), pi*0.64, 1e-12);
+    EXPECT_EQ(wallIntersectionArea(1, 1.2), 0);
+    EXPECT_NEAR
+    (
+        intersectionArea(1, 1e6, 1e6 + 0.6)/wallIntersectionArea(1, 0.6),
+        1.0,
+        1e-5
+    );
+
+    // Wall geometry: normal from the wall to the centre, rBar = r, the
+    // wall's velocity subtracted, rotation at the contact point
+    const contactGeometry g = makeWallContactGeometry
+    (
+        vector(0, 0, 0.9), vector(0, 0, 0), 1,
+        vector(1, 0, -0.5), vector(0, 2, 0), vector(0.25, 0, 0)
+    );
+    EXPECT_NEAR(g.h, 0.1, 1e-15);
+    EXPECT_NEAR(g.rBar, 1, 1e-15);
+    EXPECT_NEAR(g.n.z(), 1, 1e-15);
+    // v - Uwall - (r w) x n = (0.75, 0, -0.5) - (2, 0, 0)
+    EXPECT_NEAR(g.vRel.x(), -1.25, 1e-15);
+    EXPECT_NEAR(g.vRel.z(), -0.5, 1e-15);
+    EXPECT_NEAR(g.area, pi*(1 - 0.81), 1e-12);
+}
+
+
 TEST(hertz, forceAndEnergy)
 {
     const scalar Ebar = effectiveModulus(E0, nu0);
