@@ -167,6 +167,9 @@ int main(int argc, char *argv[])
         << "    relaxation sweeps " << stats.sweeps << nl
         << "    time              " << elapsed << " s" << nl;
 
+    // Gaps are ~1e-4 d: the default 6 digits could round them into overlaps
+    IOstream::defaultPrecision(max(IOstream::defaultPrecision(), 12u));
+
     // Both files are written only once the packing is complete
     IOField<vector> posIO
     (

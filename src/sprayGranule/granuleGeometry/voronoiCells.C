@@ -113,33 +113,36 @@ granuleGeometry::voronoiResult computeCells
 
 
 //- Apply the plane n.x = offset (n unit, outward) to the cell of the
-//  particle at x. Returns false when the cut removed the cell.
+//  particle at x. rSqr is the cell's largest squared vertex distance,
+//  updated after a cut (voro++ computes it by a loop over the vertices).
+//  Returns false when the cut removed the cell.
 inline bool cutPlane
 (
     voro::voronoicell& cell,
     const point& x,
     const vector& n,
     const scalar offset,
+    scalar& rSqr,
     bool& wasCut
 )
 {
     const scalar dist = offset - (n & x);
-    if (sqr(dist) >= cell.max_radius_squared())
+    if (sqr(dist) >= rSqr)
     {
         return true;
     }
-    const scalar v0 = cell.volume();
 
     // voro++ cuts with the plane r.n = rsq/2, r relative to the particle
+    if (!cell.plane_intersects(n.x(), n.y(), n.z(), 2*dist))
+    {
+        return true;
+    }
+    wasCut = true;
     if (!cell.nplane(n.x(), n.y(), n.z(), 2*dist, -1))
     {
-        wasCut = true;
         return false;
     }
-    if (cell.volume() < v0*(1 - 1e-12))
-    {
-        wasCut = true;
-    }
+    rSqr = cell.max_radius_squared();
     return true;
 }
 
@@ -185,8 +188,8 @@ Foam::granuleGeometry::voronoiResult Foam::granuleGeometry::voronoiCells
         containingBox(centres, wallBox),
         [&](voro::voronoicell& cell, const point& x, bool& wasCut)
         {
-            const scalar rCell = sqrt(cell.max_radius_squared());
-            if (rIn - mag(x - c) > rCell)
+            scalar rSqr = cell.max_radius_squared();
+            if (rIn - mag(x - c) > sqrt(rSqr))
             {
                 return true;
             }
@@ -197,7 +200,7 @@ Foam::granuleGeometry::voronoiResult Foam::granuleGeometry::voronoiCells
                     !cutPlane
                     (
                         cell, x, wall.normals[facei], wall.offsets[facei],
-                        wasCut
+                        rSqr, wasCut
                     )
                 )
                 {
@@ -239,9 +242,10 @@ Foam::granuleGeometry::voronoiResult Foam::granuleGeometry::voronoiCells
                 return true;
             }
             const vector n = d/md;
+            scalar rSqr = cell.max_radius_squared();
             return cutPlane
             (
-                cell, x, n, sphereRadius + (n & sphereCentre), wasCut
+                cell, x, n, sphereRadius + (n & sphereCentre), rSqr, wasCut
             );
         }
     );
