@@ -3,7 +3,9 @@
 
 Reads the manifest written by Allrun/Alltest, one run per line:
     kind dir profile dxOverR thetaDeg frac gradient deltaT runtime_s
-(kind = probe | settle) and each run's out.csv from capillaryForceDriver.
+(kind = probe | settle) and each run's out.csv from capillaryForceDriver
+(gradient = the depth method) or, for gradient = sprayGranuleFoam, from the
+project's solver (capSolverRun in caseFunctions.sh).
 
 Probe (a force on a particle held at depth d, the real ParticleForce through
 OpenFOAM's interpolation, against eq. 14 at the true depth); per run, over
@@ -17,6 +19,10 @@ Settle (one particle released at -0.8 r, Stokes drag, frozen surface):
   eqDepthErr    |final depth - r cos Theta| / r
   tSettle       time to stay within 0.01 r of the final depth, in units of the
                 relaxation time tau = 6 pi mu r/(2 pi sigma) = 3 mu r/sigma
+  trajectoryErr max |d(t) - d_ode(t)|/r against the overdamped motion
+                6 pi mu r dd/dt = F(d + offset) (RK4), offset the settled
+                bias: the dynamics of eq. 14 with the Stokes drag of eq. 12
+  tSettleRatio  tSettle over that of the same ODE
 
 Usage: capillaryAnalysis.py MANIFEST [--csv results.csv] [--plots DIR]
 Prints one PASS/FAIL line per target; exits 1 when one is missed.
@@ -42,10 +48,12 @@ TARGETS = {
     "FmaxDepthErr": 0.15,
     "eqErr": 0.10,
     "eqDepthErr": 0.10,
+    "trajectoryErr": 0.05,
 }
 UNITS = {
     "depthErr": "r", "FmaxErr": "-", "FmaxDepthErr": "r", "eqErr": "r",
     "eqDepthErr": "r", "tSettle": "tau", "lateralDrift": "r",
+    "tSettleRatio": "-", "trajectoryErr": "r",
 }
 
 
@@ -53,7 +61,7 @@ def targeted(profile, dxr, gradient="distance"):
     """Targets hold for the default depth method on the smooth band, from
     cells as large as the paper's (30 per mm, 3.33 r) down to cells of r"""
     return (profile == "smooth" and 1 - 1e-9 <= dxr <= PAPER_DX + 1e-9
-            and gradient == "distance")
+            and gradient in ("distance", "sprayGranuleFoam"))
 
 
 def read(path):
@@ -85,16 +93,57 @@ def probe_metrics(rows, theta):
     return out
 
 
-def settle_metrics(rows, theta):
-    final = rows[-1]["depth_over_r"]
-    t_settle = rows[-1]["t"]
-    for r in reversed(rows):
-        if abs(r["depth_over_r"] - final) > 0.01:
+def settle_time(ts, ds):
+    """First time after which the depth stays within 0.01 r of its end"""
+    t_settle = ts[-1]
+    for t, d in zip(reversed(ts), reversed(ds)):
+        if abs(d - ds[-1]) > 0.01:
             break
-        t_settle = r["t"]
+        t_settle = t
+    return t_settle
+
+
+def overdamped(theta, d0, offset, t_end, n=20000):
+    """Depth/r against time of c dd/dt = F(d + offset) (inertia m/c ~ 1e-3
+    tau neglected), RK4; offset = the constant depth bias the force sees"""
+    c = 6*math.pi*MU*R
+
+    def rate(d):
+        x = d + offset
+        if abs(x) >= 1:
+            return 0.0
+        w = math.acos(-x)
+        return 2*math.pi*R*SIGMA*math.sin(w)*math.sin(w + theta)/c/R
+
+    h = t_end/n
+    ts, ds = [0.0], [d0]
+    d = d0
+    for i in range(n):
+        k1 = rate(d); k2 = rate(d + 0.5*h*k1); k3 = rate(d + 0.5*h*k2); k4 = rate(d + h*k3)
+        d += h*(k1 + 2*k2 + 2*k3 + k4)/6
+        ts.append((i + 1)*h); ds.append(d)
+    return ts, ds
+
+
+def settle_metrics(rows, theta):
+    ts = [r["t"] for r in rows]
+    ds = [r["depth_over_r"] for r in rows]
+    final = ds[-1]
+    # The same law with the simulated bias: checks the dynamics (force
+    # magnitude and Stokes drag 6 pi mu r) apart from the static offset
+    offset = math.cos(theta) - final
+    to, do = overdamped(theta, ds[0], offset, ts[-1])
+    dev = 0.0
+    j = 0
+    for t, d in zip(ts, ds):
+        while j + 1 < len(to) and to[j + 1] <= t:
+            j += 1
+        dev = max(dev, abs(d - do[j]))
     return {
         "eqDepthErr": abs(final - math.cos(theta)),
-        "tSettle": t_settle/TAU,
+        "tSettle": settle_time(ts, ds)/TAU,
+        "tSettleRatio": settle_time(ts, ds)/settle_time(to, do),
+        "trajectoryErr": dev,
         "lateralDrift": rows[-1]["lateral_over_r"],
     }
 

@@ -6,12 +6,19 @@ capDir="${capDir:-$(cd "${BASH_SOURCE[0]%/*}" && pwd)}"
 capR=1e-5            # particle radius [m]
 capHeight=2e-4       # column height [m]
 
-# capBuildDriver: build the driver (through the project's wmake lock)
+# capBuildDriver WORKDIR: build the driver (through the project's wmake
+# lock) and run it against a snapshot of the library taken under the same
+# lock, so that a rebuild in the shared tree cannot change or truncate it
+# in the middle of a sweep
 capBuildDriver() {
-    (cd "$capDir/capillaryForceDriver" \
-        && flock "$SPRAYGRANULE_DIR/platforms/.wmake.lock" wmake) \
+    [ -n "$1" ] && [ -d "$1" ] || { echo "capBuildDriver: give the work folder"; return 1; }
+    local lock="$SPRAYGRANULE_DIR/platforms/.wmake.lock" snap="$1/lib"
+    (cd "$capDir/capillaryForceDriver" && flock "$lock" wmake) \
         > "$capDir/log.wmake" 2>&1 \
         || { echo "capillaryForce: building the driver failed, see $capDir/log.wmake"; return 1; }
+    mkdir -p "$snap"
+    flock "$lock" cp "$FOAM_USER_LIBBIN/libsprayGranule.so" "$snap/" || return 1
+    export LD_LIBRARY_PATH="$snap:$LD_LIBRARY_PATH"
 }
 
 # capCase DIR PROFILE DXOVERR THETA FRAC DEPTHMETHOD ENDTIME DELTAT
@@ -57,5 +64,78 @@ capRun() {
     echo "$mode $d $prof $dxr $th $frac $grad $dt $(python3 -c "print(round($t1 - $t0, 3))")" \
         >> "${capManifest:-/dev/null}"
     [ $ok = 0 ] || echo "capillaryForce: driver failed in $d (see log.capillaryForceDriver)"
+    return $ok
+}
+
+# capSolverRun DIR THETA FRAC ENDTIME: the settling case run by the project's
+# solver sprayGranuleFoam instead of the driver: the interface is evolved by
+# MULES (at rest, it stays put), sigma comes from the VoF mixture's
+# transportProperties, the particle is injected by manualInjection. The fluid
+# set-up is tutorials/evaporatingDrop's with its dictionaries changed here
+# (no evaporation, no gravity, Table 1's sigma0). Writes DIR/out.csv as the
+# driver's settle mode does (every 105 steps).
+capSolverRun() {
+    local d="$1" th="$2" frac="$3" et="$4" dx z0 tut="$SPRAYGRANULE_DIR/tutorials/evaporatingDrop"
+    dx=$(python3 -c "print(1e-3/30)")
+    z0=$(capCase "$d" smooth "$(python3 -c "print($dx/$capR)")" "$th" "$frac" distance "$et" 1e-5) \
+        || return 1
+    cp "$tut"/0.orig/U "$tut"/0.orig/p_rgh "$d/0/"
+    cp "$tut"/constant/{g,turbulenceProperties,evaporationProperties,transportProperties} "$d/constant/"
+    cp "$tut"/system/{fvSchemes,fvSolution,controlDict} "$d/system/"
+    sgSet "$d" constant/evaporationProperties evaporationModel none
+    sgSet "$d" constant/transportProperties sigma 7.07e-3
+    sgSet "$d" system/fvSolution PIMPLE/pRefPoint "(1e-5 1e-5 1.9e-4)"
+    local e
+    for e in "application sprayGranuleFoam" "endTime $et" "deltaT 1e-5" \
+        "adjustTimeStep no" "writeControl timeStep" "writeInterval 105"; do
+        sgSet "$d" system/controlDict ${e% *} "${e#* }"
+    done
+    python3 - "$d" "$dx" "$z0" "$capR" <<'PY'
+import sys
+d, dx, z0, r = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4])
+p = d + "/constant/kinematicCloudProperties"
+s = open(p).read().replace("    injectionModels {}", """    injectionModels
+    {
+        release
+        {
+            type            manualInjection;
+            massTotal       0;
+            parcelBasisType fixed;
+            nParticle       1;
+            SOI             0;
+            positionsFile   "kinematicCloudPositions";
+            U0              (0 0 0);
+            sizeDistribution
+            {
+                type        fixedValue;
+                fixedValueDistribution { value %g; }
+            }
+        }
+    }""" % (2*r))
+open(p, "w").write(s)
+x, y, z = (2 + 0.23)*dx, (2 + 0.11)*dx, z0 + 0.8*r
+open(d + "/constant/kinematicCloudPositions", "w").write(
+    "FoamFile { version 2.0; format ascii; class vectorField; "
+    "object kinematicCloudPositions; }\n1\n(\n(%.12g %.12g %.12g)\n)\n" % (x, y, z))
+PY
+    local t0 t1 ok=0
+    t0=$(date +%s.%N)
+    (cd "$d" && sprayGranuleFoam > log.sprayGranuleFoam 2>&1) || ok=1
+    t1=$(date +%s.%N)
+    python3 - "$d" "$z0" "$capR" <<'PY' || ok=1
+import os, re, sys
+d, z0, r = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
+times = sorted((float(t), t) for t in os.listdir(d) if re.match(r"^[0-9.e-]+$", t) and float(t) > 0)
+with open(d + "/out.csv", "w") as f:
+    f.write("t,depth_over_r,lateral_over_r,U_z\n")
+    f.write("0,-0.8,0,0\n")
+    for v, t in times:
+        txt = open("%s/%s/lagrangian/kinematicCloud/positions" % (d, t)).read()
+        x = [float(c) for c in re.search(r"\(\s*\(([^)]*)\)", txt).group(1).split()]
+        f.write("%g,%.10g,0,0\n" % (v, (z0 - x[2])/r))
+PY
+    echo "settle $d smooth $(python3 -c "print($dx/$capR)") $th $frac sprayGranuleFoam 1e-5 $(python3 -c "print(round($t1 - $t0, 3))")" \
+        >> "${capManifest:-/dev/null}"
+    [ $ok = 0 ] || echo "capillaryForce: sprayGranuleFoam failed in $d (see log.sprayGranuleFoam)"
     return $ok
 }
