@@ -17,7 +17,7 @@ Description
     Reads constant/transportProperties (rhoInf [kg/m^3], nu [m^2/s]),
     constant/g and 0/U. Prints, every fluid step, one line
         DEM t <time> parcels <n> KE <linear kinetic energy [J]>
-            contacts <pairs touching> zMean <mean height [m]>
+            contacts <pairs touching> xMean <mean position x y z [m]>
     (contacts: pairs with a collision record, i.e. touching at the last
     evaluation, as PairCollision and granularCollision both leave them) and
     at the end the wall-clock time spent in evolve().
@@ -106,20 +106,24 @@ int main(int argc, char *argv[])
             ).count();
 
         scalar KE = 0;
-        scalar zSum = 0;
+        vector xSum(Zero);
         label nRecords = 0;
         for (const sprayGranuleCloud::parcelType& p : cloud)
         {
             KE += 0.5*p.mass()*magSqr(p.U());
-            zSum += p.position().z();
+            xSum += p.position();
             nRecords += p.collisionRecords().pairRecords().size();
         }
 
-        Info<< "DEM t " << runTime.value()
+        // Enough digits to compare two paths step by step
+        Info<< setprecision(12) << "DEM t " << runTime.value()
             << " parcels " << cloud.size()
             << " KE " << KE
             << " contacts " << nRecords/2
-            << " zMean " << zSum/max(cloud.size(), 1) << endl;
+            << " xMean " << xSum.x()/max(cloud.size(), 1)
+            << ' ' << xSum.y()/max(cloud.size(), 1)
+            << ' ' << xSum.z()/max(cloud.size(), 1)
+            << setprecision(IOstream::defaultPrecision()) << endl;
 
         runTime.write();
     }

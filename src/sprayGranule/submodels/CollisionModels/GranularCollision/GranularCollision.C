@@ -542,7 +542,7 @@ Foam::label Foam::GranularCollision<CloudType>::nSubCycles() const
     for (parcelType& p : cloud)
     {
         start_[key(p.origProc(), p.origId())] =
-            startState{p.position(), p.U(), p.omega()};
+            startState{p.position(), p.U(), p.omega(), p.f(), p.torque()};
 
         // The leapfrog half-steps of CollidingParcel::move must not act:
         // the DEM integrates the contact forces itself
@@ -604,6 +604,9 @@ void Foam::GranularCollision<CloudType>::collide()
                 // (the same the fluid received through UTrans), as a force
                 // held over the step
                 Ffluid_[i] = m*(p.U() - it->second.U)/deltaT;
+
+                F_[i] = Ffluid_[i] + it->second.f;
+                T_[i] = it->second.torque;
             }
             else
             {
@@ -612,6 +615,8 @@ void Foam::GranularCollision<CloudType>::collide()
                 v_[i] = p.U();
                 w_[i] = p.omega();
                 Ffluid_[i] = Zero;
+                F_[i] = p.f();
+                T_[i] = p.torque();
                 ++nNew;
             }
 
@@ -689,8 +694,10 @@ void Foam::GranularCollision<CloudType>::collide()
     const scalar halfSkinSqr = sqr(0.5*skin_);
     const label nBuilds0 = nBuilds_;
 
+    // The first half-step uses the contact forces of the last sub-step
+    // before (kept in f and torque), as the stock leapfrog does: no extra
+    // evaluation, and the same force on a restart
     buildList();
-    evaluateForces(0);
 
     label nContacts = 0;
     for (label s = 0; s < nSub; ++s)

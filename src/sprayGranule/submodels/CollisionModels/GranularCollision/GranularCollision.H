@@ -151,6 +151,11 @@ class GranularCollision
             vector x;
             vector U;
             vector omega;
+
+            //- Contact force and torque of the last sub-step before, which
+            //  the first half-step uses (as the stock leapfrog does)
+            vector f;
+            vector torque;
         };
 
 

@@ -1,0 +1,236 @@
+#!/usr/bin/env python3
+"""Engine (granularCollision) against the stock path (pairCollision +
+granularContact) on small problems, through granularCollisionDriver.
+
+Cases (no gravity, no fluid force, no wall contact):
+  headOn   two spheres meeting head-on at 1 m/s, damped and cohesive
+  cluster  a cohesive 3x3x3 cluster of touching spheres hit off-centre by
+           a sphere at 0.3 m/s (friction, rotation, contacts forming and
+           breaking)
+Both paths use the same law coefficients and the same sub-step rule
+(granularContactCoeffs::nSubCycles), so they integrate with the same step.
+
+Checks, per case, on the per-fluid-step lines of the driver:
+  - kinetic energy history: max |KE_engine - KE_stock| / max KE_stock
+  - contact count history: the largest difference in any step
+  - final mean position: |x_engine - x_stock| / d
+Prints one PASS/FAIL line per check; exits non-zero on a failure.
+"""
+import argparse
+import os
+import random
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+CASE = os.path.join(HERE, "..", "cases", "small")
+
+# Tolerances (see the module docstring). The two paths evaluate the same
+# law with the same step; they differ in round-off (the stock path rebuilds
+# positions from barycentric coordinates) and in the first force evaluation
+# of each fluid step (the stock path reuses the force computed with the
+# half-step velocity), so histories agree closely, not bit for bit.
+# Measured on headOn and cluster: 6e-12 (KE), 0 (contacts), < 1e-12 d
+# (position). These are step-by-step checks.
+TOL_KE = {"headOn": 1e-6, "cluster": 1e-6}
+TOL_CONTACTS = {"headOn": 0, "cluster": 0}
+TOL_Z = 1e-6  # of a diameter
+
+# The bed is statistical: under gravity the stock path integrates the
+# ParticleForces in its tracking (x += U h, then U += g h: first order),
+# the engine in its Verlet step (exact for a constant force), so the two
+# differ by ~1e-6 relative after the first fluid step, before any contact,
+# and the collapse amplifies that chaotically. Compared: the KE history
+# (max difference of max KE), the contact count averaged over the last
+# quarter of the run (relative), the final mean position (of d).
+TOL_BED = {"KE": 0.15, "contacts": 0.25, "position": 0.05}
+
+# Sensitivity: a change of the stock path's damping by this fraction must
+# make the KE check fail (the checks can fail)
+PERTURB_GAMMA = 0.01
+
+D = 2e-5
+
+
+def write_positions(path, pts):
+    with open(path, "w") as f:
+        f.write("FoamFile\n{\n    version 2.0;\n    format ascii;\n"
+                "    class vectorField;\n    object %s;\n}\n\n%d\n(\n"
+                % (os.path.basename(path), len(pts)))
+        for p in pts:
+            f.write("(%.12e %.12e %.12e)\n" % p)
+        f.write(")\n")
+
+
+def case_setup(name):
+    c = 100e-6
+    if name == "headOn":
+        a = [(c - 0.5*D - 1e-6, c, c)]
+        b = [(c + 0.5*D + 1e-6, c, c)]
+        return dict(a=a, b=b, UA="(0.5 0 0)", UB="(-0.5 0 0)",
+                    GAMMA="10", OMEGA="1e5", ENDTIME="6e-6",
+                    DELTAT="1e-7", G="(0 0 0)", WALLS="none",
+                    WALLMODEL="noWall", FORCES="")
+    if name == "cluster":
+        rnd = random.Random(7)
+        s = D
+        a = []
+        for k in range(3):
+            for j in range(3):
+                for i in range(3):
+                    a.append(tuple(c + (n - 1)*s + rnd.uniform(-2e-9, 2e-9)
+                                   for n in (i, j, k)))
+        b = [(c - s - D - 1e-6, c + 0.3*D, c + 0.2*D)]
+        return dict(a=a, b=b, UA="(0 0 0)", UB="(0.3 0 0)",
+                    GAMMA="10", OMEGA="1e5", ENDTIME="2e-5",
+                    DELTAT="2e-7", G="(0 0 0)", WALLS="none",
+                    WALLMODEL="noWall", FORCES="")
+    if name == "bed":
+        # The reference bed's lattice (22 um spacing, +-0.9 um jitter),
+        # 6x6x6 spheres, collapsing onto the box floor under 1e4 m/s^2
+        rnd = random.Random(12345)
+        a = []
+        for k in range(6):
+            for j in range(6):
+                for i in range(6):
+                    a.append(tuple(11e-6 + 22e-6*n + rnd.uniform(-9e-7, 9e-7)
+                                   for n in (i, j, k)))
+        b = [(100e-6, 100e-6, 160e-6)]
+        return dict(a=a, b=b, UA="(0 0 -0.05)", UB="(0 0 -0.05)",
+                    GAMMA="10", OMEGA="1e5", ENDTIME="1.6e-4",
+                    DELTAT="2e-6", G="(0 0 -1e4)", WALLS="planes",
+                    WALLMODEL="granularWall", FORCES="gravity;")
+    raise ValueError(name)
+
+
+def run(name, path, out, gammaFactor=1.0):
+    cfg = case_setup(name)
+    cfg["GAMMA"] = repr(float(cfg["GAMMA"])*gammaFactor)
+    run_dir = os.path.join(out, name + "_" + path
+                           + ("" if gammaFactor == 1.0 else "_perturbed"))
+    if os.path.exists(run_dir):
+        shutil.rmtree(run_dir)
+    shutil.copytree(CASE, run_dir)
+    model = {"engine": "granularCollision", "stock": "pairCollision"}[path]
+    tpl = os.path.join(run_dir, "constant", "kinematicCloudProperties")
+    s = open(tpl + ".template").read()
+    for k in ("UA", "UB", "GAMMA", "OMEGA", "WALLS", "WALLMODEL", "FORCES"):
+        s = s.replace("@%s@" % k, cfg[k])
+    for k, v in (("COLLISIONMODEL", model),):
+        s = s.replace("@%s@" % k, v)
+    open(tpl, "w").write(s)
+    os.remove(tpl + ".template")
+    cd = os.path.join(run_dir, "system", "controlDict")
+    s = open(cd).read()
+    for k, v in (("ENDTIME", cfg["ENDTIME"]), ("DELTAT", cfg["DELTAT"]),
+                 ("WRITEINTERVAL", "1000000")):
+        s = s.replace("@%s@" % k, v)
+    open(cd, "w").write(s)
+    gf = os.path.join(run_dir, "constant", "g")
+    s = open(gf).read().replace("(0 0 0)", cfg["G"])
+    open(gf, "w").write(s)
+    write_positions(os.path.join(run_dir, "constant", "positionsA"), cfg["a"])
+    write_positions(os.path.join(run_dir, "constant", "positionsB"), cfg["b"])
+
+    with open(os.path.join(run_dir, "log.blockMesh"), "w") as log:
+        subprocess.run(["blockMesh", "-case", run_dir], stdout=log,
+                       stderr=subprocess.STDOUT, check=True)
+    t0 = time.time()
+    with open(os.path.join(run_dir, "log.run"), "w") as log:
+        rc = subprocess.run(["granularCollisionDriver", "-case", run_dir],
+                            stdout=log, stderr=subprocess.STDOUT).returncode
+    wall = time.time() - t0
+    rows = []
+    pat = re.compile(r"^DEM t (\S+) parcels (\d+) KE (\S+) contacts (\d+) "
+                     r"xMean (\S+) (\S+) (\S+)")
+    for line in open(os.path.join(run_dir, "log.run")):
+        m = pat.match(line)
+        if m:
+            rows.append(dict(t=float(m.group(1)), n=int(m.group(2)),
+                             KE=float(m.group(3)), c=int(m.group(4)),
+                             x=[float(m.group(k)) for k in (5, 6, 7)]))
+    return rc, rows, wall
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--out", default=os.path.join(HERE, "..", "run"))
+    ap.add_argument("--cases", default="headOn,cluster,bed")
+    args = ap.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+
+    fails = 0
+    for name in args.cases.split(","):
+        rcE, e, wE = run(name, "engine", args.out)
+        rcS, s, wS = run(name, "stock", args.out)
+        if rcE or rcS or not e or len(e) != len(s):
+            print("FAIL %s run: engine rc %d (%d steps), stock rc %d "
+                  "(%d steps)" % (name, rcE, len(e), rcS, len(s)))
+            fails += 1
+            continue
+        keMax = max(r["KE"] for r in s)
+        dKE = max(abs(a["KE"] - b["KE"]) for a, b in zip(e, s))/keMax
+        dC = max(abs(a["c"] - b["c"]) for a, b in zip(e, s))
+        if name == "bed":
+            q = len(s)*3//4
+            cE = sum(r["c"] for r in e[q:])/len(e[q:])
+            cS = sum(r["c"] for r in s[q:])/len(s[q:])
+            dZ = sum((a - b)**2 for a, b in zip(e[-1]["x"], s[-1]["x"]))**0.5/D
+            for ok, text in (
+                (dKE <= TOL_BED["KE"],
+                 "bed KE history: max |engine - stock| = %.3g of max KE "
+                 "(tolerance %.3g)" % (dKE, TOL_BED["KE"])),
+                (abs(cE - cS) <= TOL_BED["contacts"]*cS and cS > 0,
+                 "bed contacts, last quarter mean: engine %.1f, stock %.1f "
+                 "(tolerance %.0f%%)" % (cE, cS, 100*TOL_BED["contacts"])),
+                (dZ <= TOL_BED["position"],
+                 "bed final mean position: difference %.3g d (tolerance "
+                 "%.3g d)" % (dZ, TOL_BED["position"])),
+            ):
+                print("%s %s" % ("PASS" if ok else "FAIL", text))
+                fails += 0 if ok else 1
+            print("     bed: %d parcels, %d fluid steps, wall time engine "
+                  "%.2f s, stock %.2f s" % (e[0]["n"], len(e), wE, wS))
+            continue
+        cMax = max(r["c"] for r in s)
+        dZ = sum((a - b)**2 for a, b in zip(e[-1]["x"], s[-1]["x"]))**0.5/D
+        keDrop = e[-1]["KE"]/e[0]["KE"]
+        for ok, text in (
+            (dKE <= TOL_KE[name],
+             "%s KE history: max |engine - stock| = %.3g of max KE "
+             "(tolerance %.3g; KE end/start %.3f)"
+             % (name, dKE, TOL_KE[name], keDrop)),
+            (dC <= TOL_CONTACTS[name] and cMax > 0,
+             "%s contact count: largest difference %d, peak %d "
+             "(tolerance %d)" % (name, dC, cMax, TOL_CONTACTS[name])),
+            (dZ <= TOL_Z,
+             "%s final mean position: difference %.3g d (tolerance %.3g d)"
+             % (name, dZ, TOL_Z)),
+        ):
+            print("%s %s" % ("PASS" if ok else "FAIL", text))
+            fails += 0 if ok else 1
+        print("     %s: %d fluid steps, wall time engine %.2f s, stock "
+              "%.2f s" % (name, len(e), wE, wS))
+    # The checks can fail: the cluster with a perturbed stock damping
+    rcE, e, _ = run("cluster", "engine", args.out)
+    rcS, s, _ = run("cluster", "stock", args.out, 1 + PERTURB_GAMMA)
+    if rcE or rcS or len(e) != len(s) or not s:
+        print("FAIL sensitivity run: engine rc %d, stock rc %d" % (rcE, rcS))
+        fails += 1
+    else:
+        keMax = max(r["KE"] for r in s)
+        dKE = max(abs(a["KE"] - b["KE"]) for a, b in zip(e, s))/keMax
+        ok = dKE > TOL_KE["cluster"]
+        print("%s sensitivity: stock gamma +%g%% gives a KE difference of "
+              "%.3g of max KE, detected by the tolerance %.3g"
+              % ("PASS" if ok else "FAIL", 100*PERTURB_GAMMA, dKE,
+                 TOL_KE["cluster"]))
+        fails += 0 if ok else 1
+    return 1 if fails else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
