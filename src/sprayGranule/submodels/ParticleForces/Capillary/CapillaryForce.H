@@ -21,10 +21,10 @@ Description
             \vec{F} = 2 \pi r \sigma \sin(\omega) \sin(\omega + \Theta)
             \hat{n}
         \f]
-    with alpha and grad(alpha) interpolated to the particle centre (cellPoint
-    by default), the depth of the centre below the surface
-    d = (alpha_p - 0.5)/|grad alpha_p| (positive in the liquid),
-    cos(omega) = -d/r and n = grad(alpha)/|grad(alpha)| pointing into the
+    with d the depth of the particle centre below the alpha = 0.5 surface
+    (positive in the liquid: the paper's h_c = (alpha_b - alpha_p)/|grad
+    alpha_p| with its sign reversed, or a reconstructed distance, see
+    below), cos(omega) = -d/r and n the unit normal pointing into the
     liquid. This is the corrected reading of the paper's h_c and omega (see
     contactLaws/capillaryForce.H and paper-notes.md): a hydrophilic particle
     comes to rest with its centre at depth r cos(Theta) inside the liquid.
