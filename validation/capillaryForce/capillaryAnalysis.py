@@ -61,7 +61,7 @@ def targeted(profile, dxr, gradient="distance"):
     """Targets hold for the default depth method on the smooth band, from
     cells as large as the paper's (30 per mm, 3.33 r) down to cells of r"""
     return (profile == "smooth" and 1 - 1e-9 <= dxr <= PAPER_DX + 1e-9
-            and gradient in ("distance", "sprayGranuleFoam"))
+            and gradient in ("distance", "sprayGranuleFoam", "sprayGranuleFoamNp2"))
 
 
 def read(path):
@@ -207,7 +207,22 @@ def main():
             tgt = TARGETS.get(q) if targeted(prof, dxr, grad) else None
             if kind == "settle" and abs(dt - 1e-5) > 1e-12:
                 tgt = None
+            # In the solver mu is the mixture's at the particle, not the
+            # liquid's: only the rest position is compared there
+            if grad.startswith("sprayGranuleFoam") and q != "eqDepthErr":
+                tgt = None
             results.append((name + "_" + q, v, tgt, UNITS.get(q, "-"), g["runtime"]))
+
+    # Serial against parallel solver runs of the same case: the rest depth
+    for run in runs:
+        if "rows" not in run or not run["gradient"].startswith("sprayGranuleFoamNp"):
+            continue
+        for ser in runs:
+            if ("rows" in ser and ser["gradient"] == "sprayGranuleFoam"
+                    and ser["theta"] == run["theta"] and ser["frac"] == run["frac"]):
+                diff = abs(run["rows"][-1]["depth_over_r"] - ser["rows"][-1]["depth_over_r"])
+                results.append(("settle_%s_theta%g_serialParallelDiff" % (run["gradient"], run["theta"]),
+                                diff, 1e-3, "r", run["runtime"]))
 
     status = 0
     for q, v, t, u, rt in results:

@@ -67,15 +67,17 @@ capRun() {
     return $ok
 }
 
-# capSolverRun DIR THETA FRAC ENDTIME: the settling case run by the project's
+# capSolverRun DIR THETA FRAC ENDTIME [NP]: the settling case run by the project's
 # solver sprayGranuleFoam instead of the driver: the interface is evolved by
 # MULES (at rest, it stays put), sigma comes from the VoF mixture's
 # transportProperties, the particle is injected by manualInjection. The fluid
 # set-up is tutorials/evaporatingDrop's with its dictionaries changed here
 # (no evaporation, no gravity, Table 1's sigma0). Writes DIR/out.csv as the
-# driver's settle mode does (every 105 steps).
+# driver's settle mode does (every 105 steps). With NP > 1 it runs on NP
+# ranks (decomposePar, simple split in z: the processor boundary at the
+# middle of the column, next to the surface).
 capSolverRun() {
-    local d="$1" th="$2" frac="$3" et="$4" dx z0 tut="$SPRAYGRANULE_DIR/tutorials/evaporatingDrop"
+    local d="$1" th="$2" frac="$3" et="$4" np="${5:-1}" dx z0 tut="$SPRAYGRANULE_DIR/tutorials/evaporatingDrop"
     dx=$(python3 -c "print(1e-3/30)")
     z0=$(capCase "$d" smooth "$(python3 -c "print($dx/$capR)")" "$th" "$frac" distance "$et" 1e-5) \
         || return 1
@@ -120,21 +122,38 @@ open(d + "/constant/kinematicCloudPositions", "w").write(
 PY
     local t0 t1 ok=0
     t0=$(date +%s.%N)
-    (cd "$d" && sprayGranuleFoam > log.sprayGranuleFoam 2>&1) || ok=1
+    if [ "$np" -gt 1 ]; then
+        printf 'FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\nnumberOfSubdomains %s;\nmethod simple;\ncoeffs { n (1 1 %s); }\n' \
+            "$np" "$np" > "$d/system/decomposeParDict"
+        (cd "$d" && decomposePar > log.decomposePar 2>&1 \
+            && mpirun -np "$np" sprayGranuleFoam -parallel > log.sprayGranuleFoam 2>&1) || ok=1
+    else
+        (cd "$d" && sprayGranuleFoam > log.sprayGranuleFoam 2>&1) || ok=1
+    fi
     t1=$(date +%s.%N)
     python3 - "$d" "$z0" "$capR" <<'PY' || ok=1
-import os, re, sys
+import glob, os, re, sys
 d, z0, r = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
-times = sorted((float(t), t) for t in os.listdir(d) if re.match(r"^[0-9.e-]+$", t) and float(t) > 0)
+roots = sorted(glob.glob(d + "/processor*")) or [d]
+times = sorted((float(t), t) for t in os.listdir(roots[0])
+               if re.match(r"^[0-9.e-]+$", t) and float(t) > 0)
 with open(d + "/out.csv", "w") as f:
     f.write("t,depth_over_r,lateral_over_r,U_z\n")
     f.write("0,-0.8,0,0\n")
     for v, t in times:
-        txt = open("%s/%s/lagrangian/kinematicCloud/positions" % (d, t)).read()
-        x = [float(c) for c in re.search(r"\(\s*\(([^)]*)\)", txt).group(1).split()]
-        f.write("%g,%.10g,0,0\n" % (v, (z0 - x[2])/r))
+        zs = []
+        for root in roots:
+            path = "%s/%s/lagrangian/kinematicCloud/positions" % (root, t)
+            if os.path.exists(path):
+                for m in re.finditer(r"^\(([^()]*)\)", open(path).read(), re.M):
+                    zs.append(float(m.group(1).split()[2]))
+        if len(zs) != 1:
+            sys.exit("%d particles at t = %s, expected 1" % (len(zs), t))
+        f.write("%g,%.10g,0,0\n" % (v, (z0 - zs[0])/r))
 PY
-    echo "settle $d smooth $(python3 -c "print($dx/$capR)") $th $frac sprayGranuleFoam 1e-5 $(python3 -c "print(round($t1 - $t0, 3))")" \
+    local method=sprayGranuleFoam
+    [ "$np" -gt 1 ] && method="sprayGranuleFoamNp$np"
+    echo "settle $d smooth $(python3 -c "print($dx/$capR)") $th $frac $method 1e-5 $(python3 -c "print(round($t1 - $t0, 3))")" \
         >> "${capManifest:-/dev/null}"
     [ $ok = 0 ] || echo "capillaryForce: sprayGranuleFoam failed in $d (see log.sprayGranuleFoam)"
     return $ok
