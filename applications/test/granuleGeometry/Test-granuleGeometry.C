@@ -214,6 +214,22 @@ TEST(voronoi, simpleCubicCellsAndTiling)
 }
 
 
+TEST(voronoi, randomPackingInMetresTilesTheHull)
+{
+    // voro++'s absolute tolerance must not leave slivers at 20 um scale
+    pointField x;
+    scalarField r;
+    makeBall("random", 150e-6, 20e-6, x, r, 0.55, 0, 9);
+    for (const scalar s : {0.5, 1.0})
+    {
+        const packingResult res = packingDensity(x, r, s);
+        const voronoiResult cells = voronoiCells(x, res.hull);
+        EXPECT_NEAR(sum(cells.volume)/res.hullVolume, 1, 1e-9) << s;
+        EXPECT_GT(min(cells.volume), 0);
+    }
+}
+
+
 TEST(profile, uniformLatticeProfile)
 {
     const scalar d = 1;

@@ -32,10 +32,13 @@ namespace Foam
 namespace
 {
 
-//- Applies the wall to the cell of the particle at x. Sets wasCut when the
-//  wall removed volume; returns false when it removed the whole cell.
-typedef std::function<bool(voro::voronoicell&, const point&, bool& wasCut)>
-    wallCutter;
+//- Applies the wall to the cell of the particle at x; the cell is in units
+//  of L about the particle. Sets wasCut when the wall removed volume;
+//  returns false when it removed the whole cell.
+typedef std::function
+<
+    bool(voro::voronoicell&, const point& x, const scalar L, bool& wasCut)
+> wallCutter;
 
 
 granuleGeometry::voronoiResult computeCells
@@ -64,11 +67,19 @@ granuleGeometry::voronoiResult computeCells
     const int ny = max(1, int(span.y()/blockLength));
     const int nz = max(1, int(span.z()/blockLength));
 
+    // voro++ works with an absolute tolerance (1e-11): in metres it would
+    // be a relative 1e-6 of a 20 um cell and leave slivers uncut. Cells are
+    // computed about the box centre in units of the mean spacing L.
+    const point o = box.centre();
+    const scalar L = blockLength/cbrt(5.0);
+    const point bMin = (box.min() - o)/L;
+    const point bMax = (box.max() - o)/L;
+
     voro::container con
     (
-        box.min().x(), box.max().x(),
-        box.min().y(), box.max().y(),
-        box.min().z(), box.max().z(),
+        bMin.x(), bMax.x(),
+        bMin.y(), bMax.y(),
+        bMin.z(), bMax.z(),
         nx, ny, nz,
         false, false, false,
         8
@@ -76,9 +87,10 @@ granuleGeometry::voronoiResult computeCells
 
     forAll(centres, i)
     {
-        const point& p = centres[i];
+        const point p = (centres[i] - o)/L;
         con.put(int(i), p.x(), p.y(), p.z());
     }
+    const scalar L3 = pow3(L);
 
     voro::c_loop_all loop(con);
     voro::voronoicell cell;
@@ -92,8 +104,9 @@ granuleGeometry::voronoiResult computeCells
                 double x, y, z;
                 loop.pos(x, y, z);
                 bool wasCut = false;
-                const bool kept = cutWall(cell, point(x, y, z), wasCut);
-                res.volume[id] = kept ? cell.volume() : 0;
+                const bool kept =
+                    cutWall(cell, o + L*point(x, y, z), L, wasCut);
+                res.volume[id] = kept ? L3*cell.volume() : 0;
                 res.boundary[id] = wasCut;
             }
         } while (loop.inc());
@@ -122,11 +135,13 @@ inline bool cutPlane
     const point& x,
     const vector& n,
     const scalar offset,
+    const scalar L,
     scalar& rSqr,
     bool& wasCut
 )
 {
-    const scalar dist = offset - (n & x);
+    // In the cell's units
+    const scalar dist = (offset - (n & x))/L;
     if (sqr(dist) >= rSqr)
     {
         return true;
@@ -186,10 +201,16 @@ Foam::granuleGeometry::voronoiResult Foam::granuleGeometry::voronoiCells
     (
         centres,
         containingBox(centres, wallBox),
-        [&](voro::voronoicell& cell, const point& x, bool& wasCut)
+        [&]
+        (
+            voro::voronoicell& cell,
+            const point& x,
+            const scalar L,
+            bool& wasCut
+        )
         {
             scalar rSqr = cell.max_radius_squared();
-            if (rIn - mag(x - c) > sqrt(rSqr))
+            if (rIn - mag(x - c) > L*sqrt(rSqr))
             {
                 return true;
             }
@@ -200,7 +221,7 @@ Foam::granuleGeometry::voronoiResult Foam::granuleGeometry::voronoiCells
                     !cutPlane
                     (
                         cell, x, wall.normals[facei], wall.offsets[facei],
-                        rSqr, wasCut
+                        L, rSqr, wasCut
                     )
                 )
                 {
@@ -233,7 +254,13 @@ Foam::granuleGeometry::voronoiResult Foam::granuleGeometry::voronoiCells
     (
         centres,
         containingBox(centres, wallBox),
-        [&](voro::voronoicell& cell, const point& x, bool& wasCut)
+        [&]
+        (
+            voro::voronoicell& cell,
+            const point& x,
+            const scalar L,
+            bool& wasCut
+        )
         {
             const vector d = x - sphereCentre;
             const scalar md = mag(d);
@@ -245,7 +272,8 @@ Foam::granuleGeometry::voronoiResult Foam::granuleGeometry::voronoiCells
             scalar rSqr = cell.max_radius_squared();
             return cutPlane
             (
-                cell, x, n, sphereRadius + (n & sphereCentre), rSqr, wasCut
+                cell, x, n, sphereRadius + (n & sphereCentre), L, rSqr,
+                wasCut
             );
         }
     );

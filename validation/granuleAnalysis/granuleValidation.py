@@ -1,0 +1,422 @@
+#!/usr/bin/env python3
+"""Validation of granulePack and granuleAnalysis on packings with known answers.
+
+    granuleValidation.py [--quick] [--work DIR]
+
+Checks (each a PASS/FAIL line, a row of results.csv: quantity,value,target,
+unit,runtime_s; rows with an empty target are reported figures):
+  1. lattice balls (simple cubic pi/6, FCC pi/(3 sqrt 2)) of radius 4..16 d,
+     four lattice offsets each: finite-size bias of the hull packing density
+     at shifts s = 0, 0.5, 1; |bias| at 16 d below 2 % and below 30 % of the
+     bias at 4 d (s = 0.5);
+  2. a random dense packing of ~5000 spheres (grow-and-relax, 0.6 by
+     construction in a 200 um ball): hull density at s = 1 (hull reaches the
+     container) and the bulk Voronoi solid fraction against 0.6; Voronoi
+     cells tile the hull;
+  3. hollow shells of known radii: core and outer radius within one particle
+     diameter; a full ball has no core;
+  4. run times of granulePack and granuleAnalysis for ~5,000 and ~100,000
+     particles;
+  5. a cloud written by icoUncoupledKinematicParcelFoam (manualInjection of a
+     granulePack packing): the same density as the positions file, and the
+     same again from the decomposed case with -parallel on 2 ranks;
+  6. bad input: a clear message, a non-zero exit and no output.
+--quick keeps every kind of check with fewer sizes and offsets (< 2 min).
+"""
+import argparse
+import csv
+import math
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+D = 20e-6                      # particle diameter [m]
+PI = math.pi
+PHI_SC = PI / 6
+PHI_FCC = PI / (3 * math.sqrt(2))
+
+results = []                   # (quantity, value, target, unit, runtime)
+failures = []
+
+
+def check(name, value, op, limit, unit="", runtime="", note=""):
+    """One target: PASS/FAIL line and a results.csv row."""
+    ok = (value == value) and (value < limit if op == "<" else value > limit)
+    line = "%s %s: %.6g %s (%s %g)%s" % (
+        "PASS" if ok else "FAIL", name, value, unit,
+        op if ok else "required " + op, limit, " " + note if note else "")
+    print(line, flush=True)
+    results.append((name, value, "%s %g" % (op, limit), unit, runtime))
+    if not ok:
+        failures.append(name)
+
+
+def report(name, value, unit="", runtime=""):
+    results.append((name, value, "", unit, runtime))
+
+
+def run(cmd, cwd, log):
+    """Run a command, its output into log; returns (exit code, seconds)."""
+    t0 = time.time()
+    with open(log, "w") as f:
+        rc = subprocess.call(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT)
+    return rc, time.time() - t0
+
+
+def make_case(path):
+    """A case folder with only what granulePack/-positions need."""
+    os.makedirs(os.path.join(path, "constant"), exist_ok=True)
+    os.makedirs(os.path.join(path, "system"), exist_ok=True)
+    shutil.copy(os.path.join(HERE, "cloudCase", "system", "controlDict"),
+                os.path.join(path, "system"))
+
+
+def pack(case, name, radius, method="random", fraction=0.3, inner=0.0,
+         seed=1, extra=()):
+    cmd = ["granulePack", "-noMeshCheck", "-name", name,
+           "-radius", repr(radius), "-diameter", repr(D),
+           "-method", method, "-fraction", repr(fraction),
+           "-innerRadius", repr(inner), "-seed", str(seed)] + list(extra)
+    rc, sec = run(cmd, case, os.path.join(case, "log.pack." + name))
+    if rc != 0:
+        raise RuntimeError("granulePack failed: see %s/log.pack.%s"
+                           % (case, name))
+    return sec
+
+
+def analyse(case, name, shift=0.5, plot=False, extra=()):
+    """granuleAnalysis -positions; returns (summary dict, wall seconds)."""
+    cmd = ["granuleAnalysis", "-positions", name, "-shift", repr(shift)]
+    cmd += [] if plot else ["-noPlot"]
+    cmd += list(extra)
+    rc, sec = run(cmd, case, os.path.join(case, "log.analysis." + name))
+    if rc != 0:
+        raise RuntimeError("granuleAnalysis failed: see %s/log.analysis.%s"
+                           % (case, name))
+    out = os.path.join(case, "postProcessing", "granuleAnalysis", name)
+    with open(os.path.join(out, "summary.csv")) as f:
+        summ = next(csv.DictReader(f))
+    return {k: (float(v) if k not in ("time", "shiftMethod", "wall") else v)
+            for k, v in summ.items()}, sec, out
+
+
+def particles(out):
+    with open(os.path.join(out, "particles.csv")) as f:
+        return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+
+
+# --------------------------------------------------------------------------- #
+
+def lattice_balls(work, quick):
+    case = os.path.join(work, "lattice")
+    make_case(case)
+    sizes = [4, 8, 16] if quick else [4, 6, 8, 12, 16]
+    seeds = [1, 2] if quick else [1, 2, 3, 4]
+    shifts = [0.5] if quick else [0.0, 0.5, 1.0]
+    curves = {}
+    t0 = time.time()
+    for lat, exact in (("sc", PHI_SC), ("fcc", PHI_FCC)):
+        for s in shifts:
+            curves[(lat, s)] = []
+        for n in sizes:
+            acc = {s: 0.0 for s in shifts}
+            count = 0
+            for seed in seeds:
+                name = "%s_%d_%d" % (lat, n, seed)
+                pack(case, name, n * D, method=lat, seed=seed)
+                for s in shifts:
+                    summ, _, _ = analyse(case, name, shift=s)
+                    acc[s] += summ["packingDensity"] / len(seeds)
+                    count = summ["nParticles"]
+            for s in shifts:
+                bias = acc[s] / exact - 1
+                curves[(lat, s)].append((n, bias))
+                report("latticeBias_%s_R%dd_s%g" % (lat, n, s), 100 * bias,
+                       "%")
+            print("    %s R = %2d d, N = %6d: bias %s" % (
+                lat, n, count, ", ".join("s=%g %+.2f %%" % (s, 100 * (
+                    acc[s] / exact - 1)) for s in shifts)), flush=True)
+    runtime = time.time() - t0
+    for lat in ("sc", "fcc"):
+        b = dict(curves[(lat, 0.5)])
+        check("latticeBias_%s_R16d" % lat, abs(b[16]) * 100, "<", 2.0, "%",
+              "%.1f" % runtime, "(|bias| of the s=0.5 hull density, R=16d)")
+        check("latticeBiasShrink_%s" % lat, abs(b[16]) / abs(b[4]), "<", 0.3,
+              "", "", "(|bias(16d)|/|bias(4d)|)")
+    plot_lattice(work, curves, shifts)
+
+
+def plot_lattice(work, curves, shifts):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("    (no matplotlib: latticeBias.png skipped)")
+        return
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for (lat, s), pts in sorted(curves.items()):
+        x = [1.0 / n for n, _ in pts]
+        y = [100 * b for _, b in pts]
+        ax.plot(x, y, "o-" if lat == "sc" else "s--",
+                label="%s, shift %g r" % (lat.upper(), s))
+    ax.axhline(0, color="k", lw=0.8)
+    ax.set_xlabel("d / R (ball radius R, particle diameter d)")
+    ax.set_ylabel("hull packing density bias [%]")
+    ax.set_title("Lattice balls: finite-size bias (mean of lattice offsets)")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(HERE, "latticeBias.png"), dpi=120)
+
+
+def random_dense(work):
+    case = os.path.join(work, "random")
+    make_case(case)
+    R = 200e-6
+    tp = pack(case, "dense", R, fraction=0.6)
+    s05, ta, out = analyse(case, "dense", shift=0.5, plot=True)
+    parts = particles(out)
+    shutil.copy(os.path.join(out, "profile.png"),
+                os.path.join(HERE, "randomDense_profile.png"))
+    s10, _, _ = analyse(case, "dense", shift=1.0)
+    n = int(s05["nParticles"])
+    report("randomDense_N", n, "")
+    report("randomDense_phiHull_s0.5", s05["packingDensity"], "",
+           "%.2f" % ta)
+    report("randomDense_biasHull_s0.5", 100 * (s05["packingDensity"] / 0.6
+           - 1), "%")
+    check("randomDense_phiHull_s1", abs(s10["packingDensity"] / 0.6 - 1)
+          * 100, "<", 3.0, "%", "%.2f" % ta,
+          "(|phi/0.6 - 1|, phi = %.4f, N = %d; s = 0.5 gives %.4f)"
+          % (s10["packingDensity"], n, s05["packingDensity"]))
+    interior = [p for p in parts if p["boundary"] == 0
+                and p["radius"] < R - 3 * D]
+    vp = sum(PI / 6 * p["d"] ** 3 for p in interior)
+    vv = sum(p["voronoiVolume"] for p in interior)
+    report("randomDense_phiVoronoiBulk", vp / vv, "")
+    check("randomDense_phiVoronoiBulk", abs(vp / vv / 0.6 - 1) * 100, "<",
+          5.0, "%", "", "(bulk r < R - 3d: %.4f vs 0.6)" % (vp / vv))
+    tiling = abs(sum(p["voronoiVolume"] for p in parts) / s05["hullVolume"]
+                 - 1)
+    check("randomDense_voronoiTiling", tiling, "<", 1e-9, "",
+          "", "(|sum V_voronoi / V_hull - 1|)")
+    return tp
+
+
+def hollow_shells(work, quick):
+    case = os.path.join(work, "hollow")
+    make_case(case)
+    shells = [(150e-6, 250e-6, 0.55)]
+    if not quick:
+        shells.append((100e-6, 250e-6, 0.45))
+    for Ri, Ro, phi in shells:
+        name = "hollow_%d_%d" % (round(Ri * 1e6), round(Ro * 1e6))
+        pack(case, name, Ro, fraction=phi, inner=Ri, seed=5)
+        summ, ta, out = analyse(case, name, plot=True)
+        check(name + "_core", abs(summ["coreRadius"] - Ri) / D, "<", 1.0,
+              "d", "%.2f" % ta, "(|core - Ri|/d, core %.1f um, Ri %.0f um)"
+              % (summ["coreRadius"] * 1e6, Ri * 1e6))
+        check(name + "_outer", abs(summ["outerRadius"] - Ro) / D, "<", 1.0,
+              "d", "", "(|outer - Ro|/d, outer %.1f um)"
+              % (summ["outerRadius"] * 1e6))
+        shutil.copy(os.path.join(out, "profile.png"),
+                    os.path.join(HERE, name + "_profile.png"))
+    pack(case, "denseBall", 200e-6, fraction=0.55, seed=3)
+    summ, ta, out = analyse(case, "denseBall", plot=True)
+    check("denseBall_noCore", summ["coreRadius"] / D, "<", 1.0, "d",
+          "%.2f" % ta, "(core radius / d of a full ball)")
+    shutil.copy(os.path.join(out, "profile.png"),
+                os.path.join(HERE, "denseBall_profile.png"))
+
+
+def run_times(work, tpDense):
+    case = os.path.join(work, "timing")
+    make_case(case)
+    # The paper's drop: 30 vol% of 20 um in 500 um
+    tp = pack(case, "drop", 250e-6, fraction=0.3)
+    summ, ta, _ = analyse(case, "drop")
+    report("packDrop_N", summ["nParticles"], "")
+    check("packDrop_fraction", abs(summ["particleVolume"]
+          / (4 / 3 * PI * 250e-6 ** 3) - 0.3), "<", 1e-3, "", "%.2f" % tp,
+          "(|achieved - 0.3|, N = %d)" % summ["nParticles"])
+    check("runtime_pack_5k_0.3", tp, "<", 5.0, "s", "%.2f" % tp)
+    if tpDense is not None:
+        check("runtime_pack_5k_0.6", tpDense, "<", 10.0, "s",
+              "%.2f" % tpDense)
+    check("runtime_analysis_5k", summ["runtime_s"], "<", 2.0, "s",
+          "%.2f" % ta, "(analysis only; whole utility %.2f s)" % ta)
+    # ~100k particles: 0.3 (grow-and-relax) and 0.6 (jittered FCC)
+    tp = pack(case, "big03", 693e-6, fraction=0.3)
+    check("runtime_pack_100k_0.3", tp, "<", 60.0, "s", "%.2f" % tp)
+    tp = pack(case, "big06", 560e-6, method="jittered", fraction=0.6)
+    check("runtime_pack_100k_0.6_jittered", tp, "<", 60.0, "s", "%.2f" % tp)
+    summ, ta, _ = analyse(case, "big06")
+    check("runtime_analysis_100k", summ["runtime_s"], "<", 30.0, "s",
+          "%.2f" % ta, "(N = %d; whole utility %.2f s)"
+          % (summ["nParticles"], ta))
+
+
+def cloud_case(work):
+    case = os.path.join(work, "cloud")
+    shutil.rmtree(case, ignore_errors=True)
+    shutil.copytree(os.path.join(HERE, "cloudCase"), case)
+    steps = [
+        ["blockMesh"],
+        ["granulePack", "-centre", "(5e-4 5e-4 5e-4)", "-radius", "250e-6",
+         "-diameter", repr(D), "-fraction", "0.3"],
+        ["icoUncoupledKinematicParcelFoam"],
+        ["granuleAnalysis", "-latestTime"],
+        ["decomposePar", "-latestTime"],
+    ]
+    t0 = time.time()
+    for cmd in steps:
+        rc, _ = run(cmd, case, os.path.join(case, "log." + cmd[0]))
+        if rc != 0:
+            check("cloudCase_" + cmd[0], 1, "<", 0.5, "", "",
+                  "(%s failed: see %s/log.%s)" % (cmd[0], case, cmd[0]))
+            return
+    time_dir = sorted(d for d in os.listdir(
+        os.path.join(case, "postProcessing", "granuleAnalysis"))
+        if not d.startswith(".") and not d.endswith(".csv")
+        and not d.endswith(".png"))[-1]
+    out = os.path.join(case, "postProcessing", "granuleAnalysis", time_dir)
+    with open(os.path.join(out, "summary.csv")) as f:
+        serial = next(csv.DictReader(f))
+    shutil.copy(os.path.join(out, "profile.png"),
+                os.path.join(HERE, "cloud_profile.png"))
+    pos, _, _ = analyse(case, "kinematicCloudPositions")
+    check("cloud_vs_positions", abs(float(serial["packingDensity"])
+          - pos["packingDensity"]), "<", 1e-9, "", "",
+          "(|phi(cloud) - phi(positions file)|)")
+    # Decomposed: 2 ranks, gathered on the master
+    shutil.move(out, out + ".serial")
+    rc, tpar = run(["mpirun", "-np", "2", "granuleAnalysis", "-parallel",
+                    "-latestTime", "-noPlot"], case,
+                   os.path.join(case, "log.granuleAnalysis.parallel"))
+    if rc != 0 or not os.path.isdir(out):
+        check("parallel_vs_serial", 1, "<", 1e-9, "", "",
+              "(parallel run failed: see log.granuleAnalysis.parallel)")
+        return
+    with open(os.path.join(out, "summary.csv")) as f:
+        par = next(csv.DictReader(f))
+    check("parallel_vs_serial_N", abs(float(par["nParticles"])
+          - float(serial["nParticles"])), "<", 0.5, "", "%.2f" % tpar)
+    check("parallel_vs_serial_phi", abs(float(par["packingDensity"])
+          - float(serial["packingDensity"])), "<", 1e-9, "", "",
+          "(|phi(2 ranks) - phi(serial)|)")
+    check("parallel_vs_serial_core", abs(float(par["coreRadius"])
+          - float(serial["coreRadius"])) / D, "<", 0.05, "d", "")
+    report("cloudCase_runtime", time.time() - t0, "s")
+    return case
+
+
+def bad_input(work, cloud):
+    def expect_fatal(name, cmd, cwd, pattern, outdir=None):
+        log = os.path.join(cwd, "log.bad." + name)
+        rc, _ = run(cmd, cwd, log)
+        text = open(log).read()
+        crashed = any(k in text for k in ("Segmentation", "sigSegv",
+                                          "sigFpe", "core dumped"))
+        ok = rc != 0 and pattern in text and not crashed and \
+            (outdir is None or not os.path.exists(outdir))
+        check("badInput_" + name, 0 if ok else 1, "<", 0.5, "", "",
+              "(exit %d, message '%s'%s)" % (
+                  rc, pattern, ", no output" if outdir else ""))
+
+    if cloud:
+        pp = os.path.join(cloud, "postProcessing", "granuleAnalysis")
+        expect_fatal("noCloudAtTime", ["granuleAnalysis", "-time", "0"],
+                     cloud, "No cloud kinematicCloud at time 0",
+                     os.path.join(pp, "0"))
+        # A decomposed case whose cloud exists only in processor*/
+        dec = os.path.join(work, "decomposedOnly")
+        shutil.rmtree(dec, ignore_errors=True)
+        shutil.copytree(cloud, dec, ignore=shutil.ignore_patterns(
+            "postProcessing"))
+        for d in os.listdir(dec):
+            if d not in ("0", "constant", "system") and \
+                    not d.startswith("processor") and \
+                    os.path.isdir(os.path.join(dec, d)):
+                shutil.rmtree(os.path.join(dec, d))
+        expect_fatal("decomposedWithoutParallel",
+                     ["granuleAnalysis", "-latestTime"], dec,
+                     "run with -parallel",
+                     os.path.join(dec, "postProcessing"))
+        expect_fatal("dropOutsideMesh", ["granulePack", "-centre",
+                     "(5e-4 5e-4 5e-4)", "-radius", "600e-6", "-diameter",
+                     repr(D), "-name", "tooBig"], cloud,
+                     "does not fit the mesh bounds",
+                     os.path.join(cloud, "constant", "tooBig"))
+    case = os.path.join(work, "bad")
+    make_case(case)
+    expect_fatal("missingOptionValue", ["granuleAnalysis", "-shift"], case,
+                 "requires an argument",
+                 os.path.join(case, "postProcessing"))
+    with open(os.path.join(case, "constant", "three"), "w") as f:
+        f.write("FoamFile { version 2.0; format ascii; class vectorField;"
+                " object three; }\n3((0 0 0) (1e-4 0 0) (0 1e-4 0))\n")
+    with open(os.path.join(case, "constant", "threeDiameters"), "w") as f:
+        f.write("FoamFile { version 2.0; format ascii; class scalarField;"
+                " object threeDiameters; }\n3{2e-5}\n")
+    expect_fatal("fewerThan4Particles", ["granuleAnalysis", "-positions",
+                 "three"], case, "at least 4",
+                 os.path.join(case, "postProcessing", "granuleAnalysis",
+                              "three"))
+    expect_fatal("fractionAboveRCP", ["granulePack", "-noMeshCheck",
+                 "-radius", "250e-6", "-diameter", repr(D), "-fraction",
+                 "0.7", "-name", "over"], case, "0.64",
+                 os.path.join(case, "constant", "over"))
+
+
+def write_results():
+    with open(os.path.join(HERE, "results.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["quantity", "value", "target", "unit", "runtime_s"])
+        for q, v, t, u, rt in results:
+            w.writerow([q, "%.6g" % v if isinstance(v, float) else v,
+                        t, u, rt])
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--work", default=os.path.join(HERE, "run"))
+    a = ap.parse_args()
+    os.makedirs(a.work, exist_ok=True)
+    t0 = time.time()
+    sections = [
+        ("1. Lattice balls", lambda: lattice_balls(a.work, a.quick)),
+        ("2. Random dense packing", lambda: random_dense(a.work)),
+        ("3. Hollow shells", lambda: hollow_shells(a.work, a.quick)),
+        ("4. Run times", lambda: run_times(a.work, state.get("tpDense"))),
+        ("5. Cloud case: serial, positions file, 2 ranks",
+         lambda: cloud_case(a.work)),
+        ("6. Bad input", lambda: bad_input(a.work, state.get("cloud"))),
+    ]
+    state = {}
+    for title, fn in sections:
+        print(title, flush=True)
+        try:
+            value = fn()
+        except (RuntimeError, OSError, StopIteration, KeyError) as e:
+            # A section that cannot run is a failed check, not a traceback
+            check(title.split(". ")[1].replace(" ", "_"), 1, "<", 0.5, "",
+                  "", "(error: %s)" % e)
+            continue
+        if title.startswith("2."):
+            state["tpDense"] = value
+        if title.startswith("5."):
+            state["cloud"] = value
+    if not a.quick:
+        write_results()
+    print("%d checks, %d failed, %.0f s" % (
+        sum(1 for r in results if r[2]), len(failures), time.time() - t0))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
