@@ -480,6 +480,23 @@ TEST(headOnDamped, restitutionConvergedAndSpeedDependent)
     EXPECT_GT(fine.restitution, 0.3);
     EXPECT_NEAR(coarse.restitution/fine.restitution, 1.0, 0.01);
 
+    // Against the series for viscoelastic spheres (Ramirez, Poeschel,
+    // Brilliantov, Schwager, PRE 60, 4465, 1999; continued by Schwager and
+    // Poeschel 2008): e = 1 + sum h_k x^k, x = (3 gamma/(2 Ebar))
+    // (rho/m*)^{2/5} v^{1/5}, rho = (2/3) Ebar sqrt(rBar); x = 0.05 here,
+    // where four terms are good to ~1e-6
+    {
+        const scalar Ebar = effectiveModulus(E0, nu0);
+        const scalar mStar = 0.5*rho0*4.0/3.0*pi*std::pow(r0, 3);
+        const scalar rhoH = 2.0/3.0*Ebar*std::sqrt(0.5*r0);
+        const scalar x =
+            1.5*gamma/Ebar*std::pow(rhoH/mStar, 0.4)*std::pow(0.2, 0.2);
+        const scalar eSeries =
+            1 - 1.15344*x + 0.79826*x*x - 0.483582*x*x*x
+          + 0.285279*x*x*x*x;
+        EXPECT_NEAR(fine.restitution/eSeries, 1.0, 1e-4);
+    }
+
     const impact fast = headOn(2.0, gamma, 2000);
     EXPECT_LT(fast.restitution, fine.restitution);
     std::cout

@@ -54,7 +54,7 @@ def run_case(case, particles, endTime, deltaT, np_=1, cluster=None,
     parts = ';'.join('%r,%r,%r:%r,%r,%r:%r' % (tuple(x) + tuple(u) + (d,))
                      for x, u, d in particles)
     args = [case, 'sprayGranuleFoam', repr(endTime), repr(deltaT), parts]
-    args += ['%s=%s' % (k, v) for k, v in coeffs.items()]
+    args += ['%s=%s' % (k, v) for k, v in coeffs.items() if k != '_tries']
     makeCase.make(*args)
     if cluster:
         with open(os.path.join(case, 'constant', 'positions0'), 'w') as f:
@@ -78,6 +78,15 @@ def run_case(case, particles, endTime, deltaT, np_=1, cluster=None,
                    'sprayGranuleFoam', '-parallel', '-case', case]
         r = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT)
     runtime = time.time() - t0
+    logText = open(os.path.join(case, 'log.sprayGranuleFoam')).read()
+    if r.returncode != 0 and 'error while loading shared libraries' in logText:
+        # The library is being rebuilt by another developer in this tree:
+        # wait for the build and run again
+        tries = coeffs.pop('_tries', 0)
+        if tries < 10:
+            time.sleep(30)
+            return run_case(case, particles, endTime, deltaT, np_, cluster,
+                            _tries=tries + 1, **coeffs)
     if r.returncode != 0:
         raise RuntimeError('%s failed, see %s/log.sprayGranuleFoam'
                            % (case, case))
@@ -450,6 +459,8 @@ def plots(out, sweep, damped, blend, roll):
         fig, ax = plt.subplots(figsize=(5, 4))
         vs = [d['v'] for d in damped]
         ax.semilogx(vs, [d['eRef'] for d in damped], 'k-', label='reference (fine step)')
+        ax.semilogx(vs, [d['eSer'] for d in damped], 'k--',
+                    label='Ramirez et al. series')
         ax.semilogx(vs, [d['e'] for d in damped], 'o', label='sprayGranuleFoam, 50 steps')
         ax.set_xlabel('impact speed [m/s]')
         ax.set_ylabel('restitution coefficient e')
@@ -537,10 +548,14 @@ def main():
         t0 = time.time()
         eRef = ref.restitution(MASS, R, EBAR, gamma, v, steps=20000)
         tRef = time.time() - t0
-        damped.append(dict(v=v, e=r['e'], eRef=eRef, gamma=gamma))
+        eSer, x = ref.restitution_series(MASS, R, EBAR, gamma, v)
+        damped.append(dict(v=v, e=r['e'], eRef=eRef, eSer=eSer, gamma=gamma))
         rep.check('damped e at v = %g m/s' % v, r['e'], eRef, 0.01, '-',
                   r['runtime'], what='(reference: 20000 steps/contact, %.2f s)'
                   % tRef)
+        rep.check('damped e at v = %g m/s vs series' % v, r['e'], eSer, 0.01,
+                  '-', r['runtime'],
+                  what='(Ramirez et al. 1999 series, x = %.3f)' % x)
     if len(damped) > 1:
         mono = all(damped[i + 1]['e'] < damped[i]['e']
                    for i in range(len(damped) - 1))

@@ -83,3 +83,18 @@ def restitution(m, r, Ebar, gamma, v, steps=20000):
         a = -F / mStar
         hd = hd_half + 0.5 * dt * a
     raise RuntimeError('no separation')
+
+
+def restitution_series(m, r, Ebar, gamma, v):
+    """Restitution of viscoelastic spheres as a series in x ~ v^(1/5):
+    Ramirez, Poeschel, Brilliantov, Schwager, PRE 60 (1999) 4465 (first two
+    coefficients), continued by Schwager & Poeschel, PRE 78 (2008) 051304.
+    For the force rho (h^{3/2} + (3/2) A sqrt(h) dh/dt) of two equal spheres,
+    rho = (2/3) Ebar sqrt(rBar); eq. 8 gives (3/2) A = 3 gamma/(2 Ebar), and
+    x = (3/2) A (rho/m*)^(2/5) v^(1/5). Good to ~1e-3 for x < 0.25."""
+    mStar = 0.5 * m
+    rBar = 0.5 * r
+    rho = (2.0 / 3.0) * Ebar * math.sqrt(rBar)
+    x = 1.5 * gamma / Ebar * (rho / mStar)**0.4 * v**0.2
+    h = (-1.15344, 0.79826, -0.483582, 0.285279)
+    return 1 + sum(hk * x**(k + 1) for k, hk in enumerate(h)), x
