@@ -1,0 +1,168 @@
+/*---------------------------------------------------------------------------*\
+  sprayGranuleFoam: drying of a single droplet of ceramic suspension
+  Copyright (C) 2026 sprayGranuleFoam developers
+  License: GNU General Public License v3 or later (see LICENSE)
+
+\*---------------------------------------------------------------------------*/
+
+#include "PackingDensity.H"
+#include "ListListOps.H"
+#include "OSspecific.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::PackingDensity<CloudType>::PackingDensity
+(
+    const dictionary& dict,
+    CloudType& owner,
+    const word& modelName
+)
+:
+    CloudFunctionObject<CloudType>(dict, owner, modelName, typeName),
+    opts_(),
+    profile_(this->coeffDict().getOrDefault("profile", false)),
+    minParticles_
+    (
+        this->coeffDict().getCheckOrDefault
+        (
+            "minParticles", label(4), labelMinMax::ge(4)
+        )
+    ),
+    filePtr_()
+{
+    const dictionary& cd = this->coeffDict();
+    opts_.shiftFactor =
+        cd.getCheckOrDefault("shiftFactor", 0.5, scalarMinMax::ge(0));
+    opts_.method = granuleGeometry::shiftMethodFromName
+    (
+        cd.getOrDefault<word>("shiftMethod", "normal")
+    );
+    opts_.threshold = cd.getCheckOrDefault
+    (
+        "threshold", 0.75, scalarMinMax(SMALL, 1 - SMALL)
+    );
+}
+
+
+template<class CloudType>
+Foam::PackingDensity<CloudType>::PackingDensity
+(
+    const PackingDensity<CloudType>& pd
+)
+:
+    CloudFunctionObject<CloudType>(pd),
+    opts_(pd.opts_),
+    profile_(pd.profile_),
+    minParticles_(pd.minParticles_),
+    filePtr_()
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::PackingDensity<CloudType>::write()
+{
+    const CloudType& cloud = this->owner();
+
+    pointField localX(cloud.size());
+    scalarField localD(cloud.size());
+    label i = 0;
+    for (const parcelType& p : cloud)
+    {
+        localX[i] = p.position();
+        localD[i] = p.d();
+        ++i;
+    }
+
+    List<pointField> allX(Pstream::nProcs());
+    List<scalarField> allD(Pstream::nProcs());
+    allX[Pstream::myProcNo()] = localX;
+    allD[Pstream::myProcNo()] = localD;
+    Pstream::gatherList(allX);
+    Pstream::gatherList(allD);
+
+    if (!Pstream::master())
+    {
+        return;
+    }
+
+    const pointField x
+    (
+        ListListOps::combine<pointField>(allX, accessOp<pointField>())
+    );
+    const scalarField radii
+    (
+        0.5*ListListOps::combine<scalarField>(allD, accessOp<scalarField>())
+    );
+
+    if (x.size() < minParticles_)
+    {
+        return;
+    }
+
+    if (!filePtr_.valid())
+    {
+        // Appending keeps the series of a restarted run in one file
+        mkDir(this->outputDir());
+        const fileName file(this->outputDir()/"packingDensity.dat");
+        const bool isNew = !isFile(file);
+        filePtr_.reset
+        (
+            new OFstream
+            (
+                file,
+                IOstream::ASCII,
+                IOstream::currentVersion,
+                IOstream::UNCOMPRESSED,
+                true
+            )
+        );
+        if (isNew)
+        {
+            filePtr_()
+                << "# time N packingDensity hullVolume particleVolume"
+                << " outerRadius coreRadius shellThickness" << nl
+                << "# shiftFactor " << opts_.shiftFactor << " shiftMethod "
+                << granuleGeometry::shiftMethodName(opts_.method)
+                << " threshold " << opts_.threshold << nl;
+        }
+    }
+
+    scalar outer = 0, core = 0, shell = 0;
+    granuleGeometry::packingResult pack;
+    if (profile_)
+    {
+        const granuleGeometry::analysisResult res =
+            granuleGeometry::analyse(x, radii, opts_);
+        pack = res.packing;
+        outer = res.extents.outerRadius;
+        core = res.extents.coreRadius;
+        shell = res.extents.shellThickness;
+    }
+    else
+    {
+        pack = granuleGeometry::packingDensity
+        (
+            x, radii, opts_.shiftFactor, opts_.method
+        );
+        forAll(x, j)
+        {
+            outer = max(outer, mag(x[j] - pack.centre) + radii[j]);
+        }
+        shell = outer;
+    }
+
+    const scalar t = cloud.db().time().value();
+    filePtr_()
+        << t << ' ' << x.size() << ' ' << pack.density << ' '
+        << pack.hullVolume << ' ' << pack.particleVolume << ' '
+        << outer << ' ' << core << ' ' << shell << endl;
+
+    Info<< "    " << this->modelName() << ": N " << x.size()
+        << " packing density " << pack.density << nl;
+}
+
+
+// ************************************************************************* //
