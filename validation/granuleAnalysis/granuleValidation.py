@@ -311,7 +311,65 @@ def cloud_case(work):
     check("parallel_vs_serial_core", abs(float(par["coreRadius"])
           - float(serial["coreRadius"])) / D, "<", 0.05, "d", "")
     report("cloudCase_runtime", time.time() - t0, "s")
+    cloud_function(work, float(serial["packingDensity"]))
     return case
+
+
+def cloud_function(work, phiSerial):
+    """The packingDensity cloud function on the same packing, serial and on
+    2 ranks, through the pure-DEM driver of sprayGranuleCloud."""
+    case = os.path.join(work, "cloudFunction")
+    shutil.rmtree(case, ignore_errors=True)
+    shutil.copytree(os.path.join(HERE, "cloudCase"), case)
+    cd = os.path.join(case, "system", "controlDict")
+    text = open(cd).read().replace("endTime         1e-6;",
+                                   "endTime         3e-6;")
+    open(cd, "w").write(text + '\nlibs ("libsprayGranule.so");\n')
+    cp = os.path.join(case, "constant", "kinematicCloudProperties")
+    text = open(cp).read().replace("cloudFunctions\n{}", """cloudFunctions
+{
+    packingDensity1
+    {
+        type            packingDensity;
+        profile         true;
+    }
+}""")
+    open(cp, "w").write(text)
+    for cmd in (["blockMesh"],
+                ["granulePack", "-centre", "(5e-4 5e-4 5e-4)", "-radius",
+                 "250e-6", "-diameter", repr(D), "-fraction", "0.3"]):
+        run(cmd, case, os.path.join(case, "log." + cmd[0]))
+    dat = os.path.join(case, "postProcessing", "lagrangian", "kinematicCloud",
+                       "packingDensity1", "packingDensity.dat")
+
+    def last_row():
+        rows = [l.split() for l in open(dat) if not l.startswith("#")]
+        return rows, float(rows[-1][2])
+
+    rc, tser = run(["granularCollisionDriver"], case,
+                   os.path.join(case, "log.driver"))
+    if rc != 0 or not os.path.isfile(dat):
+        check("cloudFunction_serial", 1, "<", 0.5, "", "",
+              "(granularCollisionDriver failed: see %s/log.driver)" % case)
+        return
+    rows, phi = last_row()
+    check("cloudFunction_vs_granuleAnalysis", abs(phi - phiSerial), "<",
+          1e-9, "", "%.2f" % tser, "(%d rows, phi %.6f)" % (len(rows), phi))
+    subprocess.call([sys.executable, os.path.join(
+        os.environ.get("SPRAYGRANULE_DIR", ""), "applications", "utilities",
+        "granuleAnalysis", "plotGranuleAnalysis.py"), "--dat", dat])
+    os.remove(dat)
+    run(["decomposePar", "-force"], case,
+        os.path.join(case, "log.decomposePar"))
+    rc, tpar = run(["mpirun", "-np", "2", "granularCollisionDriver",
+                    "-parallel"], case, os.path.join(case, "log.driver.par"))
+    if rc != 0 or not os.path.isfile(dat):
+        check("cloudFunction_parallel", 1, "<", 0.5, "", "",
+              "(parallel driver failed: see %s/log.driver.par)" % case)
+        return
+    rows, phi = last_row()
+    check("cloudFunction_parallel_vs_serial", abs(phi - phiSerial), "<",
+          1e-9, "", "%.2f" % tpar, "(%d rows on 2 ranks)" % len(rows))
 
 
 def bad_input(work, cloud):

@@ -6,6 +6,9 @@
                                                summary.csv
     plotGranuleAnalysis.py --series <csv>      packingDensity.png next to
                                                timeSeries.csv (>= 2 rows)
+    plotGranuleAnalysis.py --dat <dat>         packingDensity.png next to the
+                                               packingDensity cloud function's
+                                               packingDensity.dat
 
 The profile plot shows the local solid fraction V_p/V_voronoi (the inverse
 of the paper's local porosity) per particle against its distance from the
@@ -65,8 +68,20 @@ def plot_profile(folder):
     fig.savefig(os.path.join(folder, "profile.png"), dpi=120)
 
 
+def read_dat(path):
+    """Rows of the packingDensity cloud function's whitespace table."""
+    names = ["time", "nParticles", "packingDensity", "hullVolume",
+             "particleVolume", "outerRadius", "coreRadius", "shellThickness"]
+    rows = []
+    with open(path) as f:
+        for line in f:
+            if line.strip() and not line.startswith("#"):
+                rows.append(dict(zip(names, line.split())))
+    return rows
+
+
 def plot_series(path):
-    rows = read_csv(path)
+    rows = read_dat(path) if path.endswith(".dat") else read_csv(path)
     if len(rows) < 2:
         return
     t = [float(r["time"]) for r in rows]
@@ -82,7 +97,7 @@ def plot_series(path):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) == 3 and sys.argv[1] == "--series":
+    if len(sys.argv) == 3 and sys.argv[1] in ("--series", "--dat"):
         plot_series(sys.argv[2])
     elif len(sys.argv) == 2:
         plot_profile(sys.argv[1])
