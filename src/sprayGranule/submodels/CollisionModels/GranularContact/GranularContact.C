@@ -6,7 +6,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "GranularContact.H"
-#include "cloudExtremes.H"
 #include "parcelAlpha.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -35,26 +34,9 @@ bool Foam::GranularContact<CloudType>::controlsTimestep() const
 template<class CloudType>
 Foam::label Foam::GranularContact<CloudType>::nSubCycles() const
 {
-    const cloudExtremes ext(this->owner());
-
-    if (!ext.any)
-    {
-        return 1;
-    }
-
     // Smallest pair of the smallest particles: m* = m/2, rBar = r/2; the
     // worst relative speed is twice the largest surface speed
-    return coeffs_.nSubCycles
-    (
-        typeName,
-        this->owner().time().value(),
-        this->owner().time().deltaTValue(),
-        0.5*ext.mMin,
-        0.5*ext.rMin,
-        2*ext.vMax,
-        ext.rMin,
-        ext.rhoMax
-    );
+    return coeffs_.nSubCycles(typeName, this->owner(), false);
 }
 
 

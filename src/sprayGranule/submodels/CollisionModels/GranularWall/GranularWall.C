@@ -6,7 +6,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "GranularWall.H"
-#include "cloudExtremes.H"
 #include "parcelAlpha.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -99,26 +98,9 @@ bool Foam::GranularWall<CloudType>::controlsTimestep() const
 template<class CloudType>
 Foam::label Foam::GranularWall<CloudType>::nSubCycles() const
 {
-    const cloudExtremes ext(this->owner());
-
-    if (!ext.any)
-    {
-        return 1;
-    }
-
     // Against a wall m* = m and rBar = r; the relative speed is the
     // particle's own
-    return coeffs_.nSubCycles
-    (
-        typeName,
-        this->owner().time().value(),
-        this->owner().time().deltaTValue(),
-        ext.mMin,
-        ext.rMin,
-        ext.vMax,
-        ext.rMin,
-        ext.rhoMax
-    );
+    return coeffs_.nSubCycles(typeName, this->owner(), true);
 }
 
 

@@ -21,6 +21,7 @@ SourceFiles
 #define cloudExtremes_H
 
 #include "scalar.H"
+#include "Pstream.H"
 #include "PstreamReduceOps.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -67,6 +67,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "granularContactLaw.H"
+#include "cloudExtremes.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -194,6 +195,41 @@ public:
             const scalar rMin,
             const scalar rhoMax
         ) const;
+
+        //- Collision sub-cycles of a cloud's contacts: between particles
+        //  (wall = false: the smallest pair, m* = m_min/2, rBar = r_min/2,
+        //  twice the largest surface speed) or with a wall (wall = true:
+        //  m* = m_min, rBar = r_min, the largest surface speed). Collective:
+        //  every processor must call it.
+        template<class CloudType>
+        label nSubCycles
+        (
+            const word& who,
+            const CloudType& cloud,
+            const bool wall
+        ) const
+        {
+            const cloudExtremes ext(cloud);
+
+            if (!ext.any)
+            {
+                return 1;
+            }
+
+            const scalar f = wall ? 1 : 0.5;
+
+            return nSubCycles
+            (
+                who,
+                cloud.time().value(),
+                cloud.time().deltaTValue(),
+                f*ext.mMin,
+                f*ext.rMin,
+                ext.vMax/f,
+                ext.rMin,
+                ext.rhoMax
+            );
+        }
 };
 
 
