@@ -18,6 +18,9 @@ Description
     constant/g and 0/U. Prints, every fluid step, one line
         DEM t <time> parcels <n> KE <linear kinetic energy [J]>
             contacts <pairs touching> xMean <mean position x y z [m]>
+            evolve <wall-clock time in evolve() so far [s]>
+            evolveCpu <CPU time of the process in evolve() so far [s]>
+    (the CPU time is the fair measure on a shared machine).
     (contacts: pairs with a collision record, i.e. touching at the last
     evaluation, as PairCollision and granularCollision both leave them) and
     at the end the wall-clock time spent in evolve().
@@ -32,6 +35,7 @@ Usage
 #include "fvCFD.H"
 #include "sprayGranuleCloud.H"
 #include <chrono>
+#include <ctime>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -92,13 +96,16 @@ int main(int argc, char *argv[])
     sprayGranuleCloud cloud("kinematicCloud", rho, U, mu, g);
 
     scalar evolveTime = 0;
+    scalar evolveCpu = 0;
 
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.loop())
     {
         const auto t0 = std::chrono::steady_clock::now();
+        const std::clock_t c0 = std::clock();
         cloud.evolve();
+        evolveCpu += scalar(std::clock() - c0)/CLOCKS_PER_SEC;
         evolveTime +=
             std::chrono::duration<scalar>
             (
@@ -123,6 +130,8 @@ int main(int argc, char *argv[])
             << " xMean " << xSum.x()/max(cloud.size(), 1)
             << ' ' << xSum.y()/max(cloud.size(), 1)
             << ' ' << xSum.z()/max(cloud.size(), 1)
+            << " evolve " << evolveTime
+            << " evolveCpu " << evolveCpu
             << setprecision(IOstream::defaultPrecision()) << endl;
 
         runTime.write();

@@ -258,6 +258,7 @@ Foam::label Foam::GranularCollision<CloudType>::evaluateForces
     const label n = x_.size();
     const label nW = wallPoint_.size();
     label nContacts = 0;
+    scalar vn2Max = 0;
 
     for (label i = 0; i < n; ++i)
     {
@@ -284,10 +285,22 @@ Foam::label Foam::GranularCollision<CloudType>::evaluateForces
             const scalar rSum = rI + r_[j];
 
             // Cheap reject before the full geometry
-            if (magSqr(xI - x_[j]) >= rSum*rSum)
+            const vector dx(xI - x_[j]);
+            const scalar d2 = magSqr(dx);
+            if (d2 >= rSum*rSum)
             {
                 // The law clears the history of a pair apart
                 xi_[k] = Zero;
+
+                if (adaptive_)
+                {
+                    // Approach speed of a near pair, squared, no root
+                    const scalar dv = (v_[i] - v_[j]) & dx;
+                    if (dv < 0)
+                    {
+                        vn2Max = max(vn2Max, dv*dv/d2);
+                    }
+                }
                 continue;
             }
 
@@ -308,6 +321,7 @@ Foam::label Foam::GranularCollision<CloudType>::evaluateForces
             if (g.h > 0)
             {
                 ++nContacts;
+                vn2Max = max(vn2Max, sqr(g.vRel & g.n));
             }
 
             const vector Fij(cf.total());
@@ -362,9 +376,12 @@ Foam::label Foam::GranularCollision<CloudType>::evaluateForces
 
                 F_[i] += cf.total();
                 T_[i] += (-r_[i]*g.n) ^ cf.Ft;
+                vn2Max = max(vn2Max, sqr(g.vRel & g.n));
             }
         }
     }
+
+    vnMax_ = sqrt(vn2Max);
 
     return nContacts;
 }
@@ -423,6 +440,34 @@ Foam::label Foam::GranularCollision<CloudType>::nSubSteps
 }
 
 
+template<class CloudType>
+Foam::scalar Foam::GranularCollision<CloudType>::adaptiveStep
+(
+    const scalar deltaT,
+    const scalar mStar,
+    const scalar rBar,
+    const scalar tRayleigh
+) const
+{
+    // A pair at rest in the cohesive well still oscillates at the speed it
+    // gains falling into it
+    const scalar v = max(vnMax_, coeffs_.cohesiveSpeed(mStar, rBar));
+
+    scalar h = rayleighFraction_*tRayleigh;
+    if (v > VSMALL)
+    {
+        h = min
+        (
+            h,
+            contactLaws::hertzContactTime(mStar, rBar, coeffs_.Ebar(), v)
+           /coeffs_.collisionResolutionSteps()
+        );
+    }
+
+    return min(max(h, deltaT/maxSubSteps_), deltaT/minSubSteps_);
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 template<class CloudType>
@@ -465,6 +510,23 @@ Foam::GranularCollision<CloudType>::GranularCollision
             )
         )
     ),
+    adaptive_
+    (
+        this->coeffDict().template lookupOrDefault<bool>
+        (
+            "adaptiveSubSteps",
+            false
+        )
+    ),
+    rayleighFraction_
+    (
+        sprayGranule::readScalarInRangeOrDefault
+        (
+            this->coeffDict(), "rayleighFraction", 0.2, 0, false, 1, true,
+            "0 < rayleighFraction <= 1 (largest step / Rayleigh time)"
+        )
+    ),
+    vnMax_(0),
     nBuilds_(0),
     nSubSteps_(0),
     nParticleSteps_(0),
@@ -501,6 +563,9 @@ Foam::GranularCollision<CloudType>::GranularCollision
     skin_(cm.skin_),
     minSubSteps_(cm.minSubSteps_),
     maxSubSteps_(cm.maxSubSteps_),
+    adaptive_(cm.adaptive_),
+    rayleighFraction_(cm.rayleighFraction_),
+    vnMax_(cm.vnMax_),
     wallPoint_(cm.wallPoint_),
     wallNormal_(cm.wallNormal_),
     nBuilds_(0),
@@ -689,8 +754,22 @@ void Foam::GranularCollision<CloudType>::collide()
 
     // 3. The sub-steps: velocity Verlet on the arrays
 
-    const label nSub = nSubSteps(deltaT);
-    const scalar h = deltaT/nSub;
+    // Fixed: the stock path's count for the whole fluid step. Adaptive:
+    // chosen before every sub-step (adaptiveStep), from the extremes of
+    // the cloud for the smallest pair and the Rayleigh time
+    const label nFixed = adaptive_ ? 0 : nSubSteps(deltaT);
+    scalar mStar = 0, rBar = 0, tRayleigh = 0;
+    if (adaptive_)
+    {
+        const cloudExtremes ext(cloud);
+        mStar = 0.5*ext.mMin;
+        rBar = 0.5*ext.rMin;
+        tRayleigh =
+            contactLaws::rayleighTime
+            (
+                ext.rMin, ext.rhoMax, coeffs_.E(), coeffs_.nu()
+            );
+    }
     const scalar halfSkinSqr = sqr(0.5*skin_);
     const label nBuilds0 = nBuilds_;
 
@@ -699,9 +778,51 @@ void Foam::GranularCollision<CloudType>::collide()
     // evaluation, and the same force on a restart
     buildList();
 
-    label nContacts = 0;
-    for (label s = 0; s < nSub; ++s)
+    if (adaptive_)
     {
+        // The approach speeds of the new list, for the first step
+        scalar vn2Max = 0;
+        for (label i = 0; i < n; ++i)
+        {
+            for (label k = first_[i]; k < first_[i+1]; ++k)
+            {
+                const vector dx(x_[i] - x_[nbr_[k]]);
+                const scalar dv = (v_[i] - v_[nbr_[k]]) & dx;
+                if (dv < 0)
+                {
+                    vn2Max = max(vn2Max, dv*dv/(magSqr(dx) + VSMALL));
+                }
+            }
+        }
+        vnMax_ = sqrt(vn2Max);
+    }
+
+    label nContacts = 0;
+    label nSub = 0;
+    scalar tSub = 0;
+    scalar hMin = GREAT;
+    scalar hMax = 0;
+    for (bool last = false; !last; ++nSub)
+    {
+        scalar h = 0;
+        if (adaptive_)
+        {
+            h = adaptiveStep(deltaT, mStar, rBar, tRayleigh);
+            if (tSub + h >= deltaT*(1 - SMALL))
+            {
+                h = deltaT - tSub;
+                last = true;
+            }
+        }
+        else
+        {
+            h = deltaT/nFixed;
+            last = (nSub == nFixed - 1);
+        }
+        tSub += h;
+        hMin = min(hMin, h);
+        hMax = max(hMax, h);
+
         bool rebuild = false;
         for (label i = 0; i < n; ++i)
         {
@@ -825,8 +946,12 @@ void Foam::GranularCollision<CloudType>::collide()
     nSubSteps_ += nSub;
     nParticleSteps_ += scalar(n)*nSub;
 
-    Info<< "    " << typeName << ": " << nSub << " sub-steps of " << h
-        << " s, " << nContacts << " contacts, "
+    Info<< "    " << typeName << ": " << nSub << " sub-steps of " << hMin;
+    if (hMax > hMin*(1 + SMALL))
+    {
+        Info<< " to " << hMax;
+    }
+    Info<< " s, " << nContacts << " contacts, "
         << nBuilds_ - nBuilds0 << " list builds, "
         << scalar(n)*nSub/(elapsed + VSMALL) << " particle-steps/s" << endl;
 }

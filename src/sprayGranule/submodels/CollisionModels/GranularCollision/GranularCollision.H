@@ -54,8 +54,9 @@ Description
 
     Tangential histories live per neighbour-list entry and are carried
     across list rebuilds by a hash on the pair; between fluid steps they
-    live in the parcels' collision records. Walls are infinite planes taken
-    from the mesh's flat wall patches (walls planes), or none; their
+    live in the parcels' collision records. Walls are infinite planes, one
+    per distinct (normal, offset) of the mesh's wall faces (walls planes:
+    exact for a convex domain of flat walls, such as a box), or none; their
     history lives in the parcels' wall records, keyed like granularWall's.
 
     The sub-step count is the same as granularContact's (the Hertz contact
@@ -63,6 +64,18 @@ Description
     the cohesive-well speed as a floor; see granularContactCoeffs), so the
     engine and the stock path use the same collision step, bounded by
     minSubSteps and maxSubSteps.
+
+    With adaptiveSubSteps yes, the step is instead chosen before every
+    sub-step from the arrays: the Hertz contact time (hertzNormal.H) of
+    the smallest pair at the largest relative normal speed among the
+    touching or approaching pairs of the neighbour list (no pair outside
+    the list can touch within a step), at least the cohesive-well speed,
+    divided by collisionResolutionSteps; capped by rayleighFraction times
+    the Rayleigh time (in a quasi-static packing the speeds vanish and the
+    Rayleigh time is what keeps the contact springs resolved) and by the
+    minSubSteps/maxSubSteps bounds. The last step of a fluid step is
+    shortened to end on it. The global bound from the largest absolute
+    speed (2 |U|max) is too strict for a bed that falls as a whole.
 
     Differences to the stock path: the fluid forces are frozen over a
     fluid step (the stock path re-evaluates them every sub-cycle);
@@ -93,6 +106,8 @@ Usage
             skin        2e-6;   // Verlet skin [m] (optional)
             minSubSteps 1;      // optional
             maxSubSteps 100000; // optional
+            adaptiveSubSteps no; // optional
+            rayleighFraction 0.2; // optional, adaptive only
             walls       none;   // or planes
             wallCoeffs          // optional, walls planes only
             {
@@ -109,6 +124,8 @@ Usage
         skin        | Verlet skin [m], > 0                 | no  | 0.1 d_max
         minSubSteps | fewest DEM sub-steps per fluid step  | no  | 1
         maxSubSteps | most DEM sub-steps per fluid step    | no  | 1000000
+        adaptiveSubSteps | step from the current contacts  | no  | no
+        rayleighFraction | largest step / Rayleigh time (adaptive) | no | 0.2
         walls       | none or planes (flat wall patches)   | no  | none
         wallCoeffs  | particle-wall coefficients           | no  | the pair ones
     \endtable
@@ -173,6 +190,17 @@ class GranularCollision
         //- Bounds of the sub-step count
         label minSubSteps_;
         label maxSubSteps_;
+
+        //- Adapt the sub-step within the fluid step to the current Hertz
+        //  contact time at the largest relative normal speed
+        bool adaptive_;
+
+        //- Largest sub-step as a fraction of the Rayleigh time (adaptive)
+        scalar rayleighFraction_;
+
+        //- Largest relative normal speed of the list's approaching or
+        //  touching pairs at the last evaluation [m/s]
+        scalar vnMax_;
 
         //- Wall planes: a point and the unit normal into the domain
         DynamicList<point> wallPoint_;
@@ -264,6 +292,15 @@ class GranularCollision
 
         //- Sub-steps for the fluid step deltaT
         label nSubSteps(const scalar deltaT) const;
+
+        //- Adaptive sub-step from vnMax_ within the user bounds
+        scalar adaptiveStep
+        (
+            const scalar deltaT,
+            const scalar mStar,
+            const scalar rBar,
+            const scalar tRayleigh
+        ) const;
 
 
 public:

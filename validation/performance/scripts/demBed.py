@@ -1,0 +1,279 @@
+#!/usr/bin/env python3
+"""Throughput benchmark on the reference bed of /work/shared/bench/dem-bed
+(README there): 5184 cohesive Hertz spheres of 20 um, DEM step 4e-8 s,
+collapse from a lattice then packed, in one invocation:
+
+  (a) engine:   granularCollisionDriver, collisionModel granularCollision
+                (fluid step 100 DEM steps, 100 fixed sub-steps), collapse
+                segment then packed segment of NSTEPS DEM steps each;
+  (b) stock:    Debian's icoUncoupledKinematicParcelFoam on the reference's
+                openfoam-stock case (pairCollision + pairSpringSliderDashpot,
+                one sub-cycle per 4e-8 s step), the first STOCK_STEPS steps
+                of the collapse (the stock figure of the README is the same
+                window);
+  (c) LIGGGHTS: the reference's in.liggghts (Debian package liggghts,
+                installed if missing), the two segments of NSTEPS steps.
+
+Throughput is particle-steps per second of CPU time of the time loop (the
+machine is shared: CPU time is the measure that does not depend on what
+else runs): the driver's CPU time in evolve() for (a), OpenFOAM's
+ExecutionTime between the first and the last step for (b), the LIGGGHTS
+process's CPU time split over its two segments in the ratio of their "Loop
+time" for (c). The wall-clock figures are printed too. Serial only (the
+engine has no parallel path yet).
+
+Writes results.csv (quantity,value,target,unit,runtime_s), prints PASS/FAIL
+per target (engine/LIGGGHTS >= 1.0 on the packed phase, engine/stock >= 20)
+and exits non-zero on a miss.
+"""
+import argparse
+import os
+import re
+import resource
+import shutil
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+BENCH = "/work/shared/bench/dem-bed"
+ENGINE_CASE = os.path.join(HERE, "..", "demBed", "engine")
+
+DT = 4e-8
+NSUB = 100          # DEM steps per fluid step of the engine
+NSTEPS = 20000      # DEM steps per segment (engine, LIGGGHTS)
+STOCK_STEPS = 500   # DEM steps of the stock run
+NPART = 5184
+
+TARGET_LIGGGHTS = 1.0
+TARGET_STOCK = 20.0
+
+# Figures of the reference README (same machine type), used when LIGGGHTS
+# cannot run here
+README_LIGGGHTS = {"collapse": 1.2e7, "packed": 6.8e6}
+
+
+def sh(cmd, cwd, log):
+    with open(os.path.join(cwd, log), "w") as f:
+        return subprocess.run(cmd, cwd=cwd, stdout=f,
+                              stderr=subprocess.STDOUT).returncode
+
+
+def positions(run_dir):
+    subprocess.run([sys.executable, os.path.join(BENCH, "genpos.py")],
+                   cwd=run_dir, stdout=subprocess.DEVNULL, check=True)
+
+
+def run_engine(out):
+    d = os.path.join(out, "engine")
+    if os.path.exists(d):
+        shutil.rmtree(d)
+    shutil.copytree(ENGINE_CASE, d)
+    positions(d)
+    shutil.copy(os.path.join(d, "kinematicCloudPositions"),
+                os.path.join(d, "constant"))
+    kcp = os.path.join(d, "constant", "kinematicCloudProperties")
+    s = open(kcp).read()
+    s = (s.replace("@COLLISIONMODEL@", "granularCollision")
+         .replace("@NSUB@", str(NSUB)).replace("@CRS@", "50"))
+    open(kcp, "w").write(s)
+    cd = os.path.join(d, "system", "controlDict")
+    s = open(cd).read()
+    s = (s.replace("@ENDTIME@", repr(2*NSTEPS*DT))
+         .replace("@DELTAT@", repr(NSUB*DT)))
+    open(cd, "w").write(s)
+    if sh(["blockMesh"], d, "log.blockMesh"):
+        return None
+    t0 = time.time()
+    rc = sh(["granularCollisionDriver"], d, "log.run")
+    wall = time.time() - t0
+    rss = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss*1024.0
+    pat = re.compile(r"^DEM t (\S+) parcels (\d+) KE (\S+) contacts (\d+) "
+                     r"xMean \S+ \S+ (\S+) evolve (\S+) evolveCpu (\S+)")
+    rows = []
+    for line in open(os.path.join(d, "log.run")):
+        m = pat.match(line)
+        if m:
+            rows.append((float(m.group(1)), int(m.group(2)),
+                         float(m.group(3)), int(m.group(4)),
+                         float(m.group(5)), float(m.group(6)),
+                         float(m.group(7))))
+    nFluid = NSTEPS//NSUB
+    if rc or len(rows) != 2*nFluid:
+        print("engine run failed (rc %d, %d steps), see %s/log.run"
+              % (rc, len(rows), d))
+        return None
+    n = rows[0][1]
+    tCollapse = rows[nFluid - 1][6]
+    tPacked = rows[-1][6] - tCollapse
+    wCollapse = rows[nFluid - 1][5]
+    wPacked = rows[-1][5] - wCollapse
+    return dict(
+        collapse=n*NSTEPS/tCollapse, packed=n*NSTEPS/tPacked,
+        collapseWall=n*NSTEPS/wCollapse, packedWall=n*NSTEPS/wPacked,
+        wall=wall, rss=rss, n=n,
+        KE=(rows[nFluid - 1][2], rows[-1][2]),
+        contacts=(rows[nFluid - 1][3], rows[-1][3]),
+        zMean=(rows[nFluid - 1][4], rows[-1][4]))
+
+
+def run_stock(out):
+    d = os.path.join(out, "stock")
+    if os.path.exists(d):
+        shutil.rmtree(d)
+    shutil.copytree(os.path.join(BENCH, "openfoam-stock"), d)
+    positions(d)
+    shutil.copy(os.path.join(d, "kinematicCloudPositions"),
+                os.path.join(d, "constant"))
+    cd = os.path.join(d, "system", "controlDict")
+    s = open(cd).read()
+    s = re.sub(r"endTime\s+[^;]+;", "endTime %r;" % (STOCK_STEPS*DT), s,
+               count=1)
+    open(cd, "w").write(s)
+    if sh(["blockMesh"], d, "log.blockMesh"):
+        return None
+    t0 = time.time()
+    rc = sh(["icoUncoupledKinematicParcelFoam"], d, "log.run")
+    wall = time.time() - t0
+    pat = re.compile(r"^ExecutionTime = (\S+) s\s+ClockTime = (\S+) s")
+    tt = [(float(m.group(1)), float(m.group(2))) for m in
+          (pat.match(l) for l in open(os.path.join(d, "log.run"))) if m]
+    times = [t[0] for t in tt]
+    if rc or len(times) < STOCK_STEPS:
+        print("stock run failed (rc %d), see %s/log.run" % (rc, d))
+        return None
+    # ExecutionTime is the CPU time of the process, ClockTime the wall time
+    loop = times[-1] - times[0]
+    loopWall = max(tt[-1][1] - tt[0][1], 1)
+    return dict(collapse=NPART*(len(times) - 1)/loop,
+                collapseWall=NPART*(len(times) - 1)/loopWall, wall=wall)
+
+
+def run_liggghts(out):
+    exe = shutil.which("liggghts")
+    if not exe:
+        print("liggghts not found: apt-get install -y liggghts")
+        subprocess.run(["apt-get", "install", "-y", "liggghts"],
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        exe = shutil.which("liggghts")
+    if not exe:
+        return None
+    d = os.path.join(out, "liggghts")
+    if os.path.exists(d):
+        shutil.rmtree(d)
+    os.makedirs(d)
+    shutil.copy(os.path.join(BENCH, "in.liggghts"), d)
+    positions(d)
+    t0 = time.time()
+    ru0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    rc = sh([exe, "-in", "in.liggghts", "-var", "dt", repr(DT),
+             "-var", "nsteps", str(NSTEPS)], d, "log.run")
+    ru1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (ru1.ru_utime + ru1.ru_stime) - (ru0.ru_utime + ru0.ru_stime)
+    wall = time.time() - t0
+    loops = [(float(m.group(1)), int(m.group(2)), int(m.group(3))) for m in
+             (re.match(r"^Loop time of (\S+) on 1 procs for (\d+) steps "
+                       r"with (\d+) atoms", l)
+              for l in open(os.path.join(d, "log.run"))) if m]
+    if rc or len(loops) != 2:
+        print("liggghts run failed (rc %d), see %s/log.run" % (rc, d))
+        return None
+    # LIGGGHTS reports wall time per segment; its CPU time is the process's
+    # (set-up is a few hundredths of a second), split between the segments
+    # in the ratio of their wall times
+    cw = cpu/(loops[0][0] + loops[1][0])
+    return dict(collapse=loops[0][2]*loops[0][1]/(cw*loops[0][0]),
+                packed=loops[1][2]*loops[1][1]/(cw*loops[1][0]),
+                collapseWall=loops[0][2]*loops[0][1]/loops[0][0],
+                packedWall=loops[1][2]*loops[1][1]/loops[1][0], wall=wall)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--out", default=os.path.join(HERE, "..", "run",
+                                                  "demBed"))
+    ap.add_argument("--csv", default=os.path.join(HERE, "..", "demBed",
+                                                  "results.csv"))
+    args = ap.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+
+    e = run_engine(args.out)
+    s = run_stock(args.out)
+    lg = run_liggghts(args.out)
+    lgSource = "measured"
+    if lg is None:
+        lg = dict(README_LIGGGHTS, wall=0, collapseWall=0, packedWall=0)
+        lgSource = "README figures (LIGGGHTS did not run here)"
+
+    rows = []
+    fails = 0
+    if e is None or s is None:
+        print("FAIL demBed: a run failed (engine %s, stock %s)"
+              % (e is not None, s is not None))
+        return 1
+
+    rEL = e["packed"]/lg["packed"]
+    rES = e["collapse"]/s["collapse"]
+
+    print("Reference bed, %d particles, DEM step %g s, serial" % (e["n"], DT))
+    print("  engine   collapse %.3g, packed %.3g particle-steps/s/core "
+          "(%d + %d steps, %.1f s wall)"
+          % (e["collapse"], e["packed"], NSTEPS, NSTEPS, e["wall"]))
+    print("           end of collapse: KE %.3g J, %d contacts, zMean %.3g m;"
+          " end: KE %.3g J, %d contacts, zMean %.3g m"
+          % (e["KE"][0], e["contacts"][0], e["zMean"][0], e["KE"][1],
+             e["contacts"][1], e["zMean"][1]))
+    print("  stock    collapse %.3g particle-steps/s/core (first %d steps, "
+          "%.1f s wall)" % (s["collapse"], STOCK_STEPS, s["wall"]))
+    print("  LIGGGHTS collapse %.3g, packed %.3g particle-steps/s/core (%s)"
+          % (lg["collapse"], lg["packed"], lgSource))
+    print("  per second of wall-clock time instead (load-dependent): engine "
+          "%.3g / %.3g, stock %.3g, LIGGGHTS %.3g / %.3g"
+          % (e["collapseWall"], e["packedWall"], s["collapseWall"],
+             lg["collapseWall"], lg["packedWall"]))
+    print("  peak memory of the engine run %.3g MB, %.3g kB per particle "
+          "(mostly OpenFOAM's mesh and libraries)"
+          % (e["rss"]/1e6, e["rss"]/e["n"]/1e3))
+
+    rows += [
+        ("engine_collapse", e["collapse"], "", "particle-steps/s/core",
+         e["wall"]),
+        ("engine_packed", e["packed"], "", "particle-steps/s/core",
+         e["wall"]),
+        ("stock_pairCollision_collapse", s["collapse"], "",
+         "particle-steps/s/core", s["wall"]),
+        ("liggghts_collapse", lg["collapse"], "", "particle-steps/s/core",
+         lg["wall"]),
+        ("liggghts_packed", lg["packed"], "", "particle-steps/s/core",
+         lg["wall"]),
+        ("ratio_engine_liggghts_packed", rEL, ">= %g" % TARGET_LIGGGHTS, "-",
+         e["wall"] + lg["wall"]),
+        ("ratio_engine_liggghts_collapse",
+         e["collapse"]/lg["collapse"], "", "-", e["wall"] + lg["wall"]),
+        ("ratio_engine_stock_collapse", rES, ">= %g" % TARGET_STOCK, "-",
+         e["wall"] + s["wall"]),
+        ("engine_peak_memory_per_particle", e["rss"]/e["n"], "", "B",
+         e["wall"]),
+    ]
+    with open(args.csv, "w") as f:
+        f.write("quantity,value,target,unit,runtime_s\n")
+        for q, v, t, u, r in rows:
+            f.write("%s,%.6g,%s,%s,%.1f\n" % (q, v, t, u, r))
+
+    for ok, text in (
+        (rEL >= TARGET_LIGGGHTS,
+         "demBed engine/LIGGGHTS packed, serial: %.3g (target >= %g; "
+         "LIGGGHTS %s)" % (rEL, TARGET_LIGGGHTS, lgSource)),
+        (rES >= TARGET_STOCK,
+         "demBed engine/stock pairCollision, collapse, serial: %.3g "
+         "(target >= %g)" % (rES, TARGET_STOCK)),
+    ):
+        print("%s %s" % ("PASS" if ok else "FAIL", text))
+        fails += 0 if ok else 1
+    print("NOT RUN demBed 2 ranks: the engine is serial only (FatalError in "
+          "parallel)")
+    return 1 if fails else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
