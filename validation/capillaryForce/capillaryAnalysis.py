@@ -142,7 +142,8 @@ def settle_metrics(rows, theta):
     return {
         "eqDepthErr": abs(final - math.cos(theta)),
         "tSettle": settle_time(ts, ds)/TAU,
-        "tSettleRatio": settle_time(ts, ds)/settle_time(to, do),
+        # nan when the biased law never acts from the start (ODE at rest)
+        "tSettleRatio": settle_time(ts, ds)/(settle_time(to, do) or math.nan),
         "trajectoryErr": dev,
         "lateralDrift": rows[-1]["lateral_over_r"],
     }
@@ -291,13 +292,18 @@ def plots(runs, groups, outdir):
     # 2. Probe errors against resolution
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
     for ax, q in zip(axes, ("depthErr", "FmaxErr", "eqErr")):
-        for prof, mk in (("smooth", "o-"), ("sharp", "s--")):
-            pts = sorted((k[3], g["m"][q]) for k, g in groups.items()
-                         if k[0] == "probe" and k[1] == "distance" and k[2] == prof)
-            if pts:
-                ax.plot([p[0] for p in pts], [p[1] for p in pts], mk, label=prof)
+        for method, style in (("distance", ""), ("linear", "x"), ("interpolated", "+")):
+            for prof, mk in (("smooth", "o-"), ("sharp", "s--")):
+                pts = sorted((k[3], min(g["m"][q], 2.0)) for k, g in groups.items()
+                             if k[0] == "probe" and k[1] == method and k[2] == prof)
+                if pts:
+                    ax.plot([p[0] for p in pts], [p[1] for p in pts],
+                            (style + ":") if style else mk, ms=7,
+                            color="C0" if prof == "smooth" else "C1",
+                            label="%s, %s" % (prof, method))
         if q in TARGETS:
-            ax.axhline(TARGETS[q], color="r", lw=0.8, ls=":", label="target (smooth, dx >= 2r)")
+            ax.axhline(TARGETS[q], color="r", lw=0.8, ls=":", label="target (smooth, r <= dx <= 3.33 r)")
+        ax.set_yscale("log")
         ax.axvline(PAPER_DX, color="grey", lw=0.8, ls="--", label="paper (30 cells/mm)")
         ax.set_xlabel("cell size / particle radius"); ax.set_ylabel("%s [%s]" % (q, UNITS[q]))
         ax.set_xscale("log"); ax.grid(alpha=0.3, which="both"); ax.legend(fontsize=7)
@@ -311,9 +317,11 @@ def plots(runs, groups, outdir):
     for r in runs:
         if (r["kind"] == "settle" and "rows" in r and r["profile"] == "smooth"
                 and near(r["dxr"], PAPER_DX) and abs(r["dt"] - 1e-5) < 1e-12):
+            solver = r["gradient"].startswith("sprayGranuleFoam")
             ax.plot([x["t"]/TAU for x in r["rows"]], [x["depth_over_r"] for x in r["rows"]],
-                    color=colours[r["theta"]], lw=1,
-                    label="$\\Theta$ = %g°, surface at %.2f of a cell" % (r["theta"], r["frac"]))
+                    "o" if solver else "-", ms=4, mfc="none", color=colours[r["theta"]], lw=1,
+                    label="$\\Theta$ = %g°, surface at %.2f of a cell%s"
+                    % (r["theta"], r["frac"], ", %s" % r["gradient"] if solver else ""))
     for th in thetas:
         ax.axhline(math.cos(math.radians(th)), color=colours[th], ls=":", lw=0.8)
     ax.set_xlabel("t / $\\tau$   ($\\tau$ = 3 $\\mu$ r / $\\sigma$ = %.3g ms)" % (TAU*1e3))
@@ -328,18 +336,19 @@ def plots(runs, groups, outdir):
     for prof, ls in (("smooth", "-"), ("sharp", "--")):
         for th in thetas:
             pts = sorted((k[3], g["m"]["eqDepthErr"]) for k, g in groups.items()
-                         if k[0] == "settle" and k[2] == prof and k[4] == th
+                         if k[0] == "settle" and k[1] == "distance" and k[2] == prof and k[4] == th
                          and abs(k[5] - 1e-5) < 1e-12)
             if pts:
                 axes[0].plot([p[0] for p in pts], [p[1] for p in pts], "o" + ls,
                              color=colours[th], label="%s, $\\Theta$ = %g°" % (prof, th))
-    axes[0].axhline(TARGETS["eqDepthErr"], color="r", lw=0.8, ls=":", label="target (smooth)")
+    axes[0].axhline(TARGETS["eqDepthErr"], color="r", lw=0.8, ls=":", label="target (smooth, r <= dx <= 3.33 r)")
     axes[0].axvline(PAPER_DX, color="grey", lw=0.8, ls="--")
     axes[0].set_xscale("log"); axes[0].set_xlabel("cell size / particle radius")
     axes[0].set_ylabel("|settled depth - r cos $\\Theta$| / r"); axes[0].grid(alpha=0.3, which="both")
     axes[0].legend(fontsize=6)
     pts = sorted((g["runtime"], g["m"]["eqDepthErr"], k[5]) for k, g in groups.items()
-                 if k[0] == "settle" and k[2] == "smooth" and near(k[3], PAPER_DX) and k[4] == 60)
+                 if k[0] == "settle" and k[1] == "distance" and k[2] == "smooth"
+                 and near(k[3], PAPER_DX) and k[4] == 60)
     if pts:
         axes[1].plot([p[0] for p in pts], [p[1] for p in pts], "o-")
         for p in pts:
