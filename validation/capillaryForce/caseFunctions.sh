@@ -1,6 +1,7 @@
 # Functions of the capillary-force validation (bash; source after etc/bashrc).
 # One case = a column of cubic cells with a frozen flat liquid surface and one
 # particle of radius r = 10 um (Table 1), run by capillaryForceDriver.
+# capDrag (environment): the drag force of the cloud, stokesDrag by default.
 
 capDir="${capDir:-$(cd "${BASH_SOURCE[0]%/*}" && pwd)}"
 capR=1e-5            # particle radius [m]
@@ -37,7 +38,7 @@ capCase() {
         "$d/system/blockMeshDict.template" > "$d/system/blockMeshDict"
     sed -e "s/@ENDTIME@/$et/;s/@DELTAT@/$dt/" \
         "$d/system/controlDict.template" > "$d/system/controlDict"
-    sed -e "s/@THETA@/$th/;s/@DEPTH@/$grad/" \
+    sed -e "s/@THETA@/$th/;s/@DEPTH@/$grad/;s/@DRAG@/${capDrag:-stokesDrag}/" \
         "$d/constant/kinematicCloudProperties.template" \
         > "$d/constant/kinematicCloudProperties"
     rm -f "$d"/system/*.template "$d"/constant/*.template
@@ -61,7 +62,10 @@ capRun() {
         -output out.csv > log.capillaryForceDriver 2>&1) || ok=1
     t1=$(date +%s.%N)
     # the manifest line capillaryAnalysis.py reads
-    echo "$mode $d $prof $dxr $th $frac $grad $dt $(python3 -c "print(round($t1 - $t0, 3))")" \
+    # a drag other than the default is part of the method's label
+    local label="$grad"
+    [ "${capDrag:-stokesDrag}" = stokesDrag ] || label="$grad+$capDrag"
+    echo "$mode $d $prof $dxr $th $frac $label $dt $(python3 -c "print(round($t1 - $t0, 3))")" \
         >> "${capManifest:-/dev/null}"
     [ $ok = 0 ] || echo "capillaryForce: driver failed in $d (see log.capillaryForceDriver)"
     return $ok
