@@ -59,11 +59,20 @@ def report(name, value, unit="", runtime=""):
 
 
 def run(cmd, cwd, log):
-    """Run a command, its output into log; returns (exit code, seconds)."""
-    t0 = time.time()
-    with open(log, "w") as f:
-        rc = subprocess.call(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT)
-    return rc, time.time() - t0
+    """Run a command, its output into log; returns (exit code, seconds).
+    In a tree where others rebuild libsprayGranule.so at the same time, the
+    loader can find it half-written ("file too short"): wait and retry."""
+    for attempt in range(20):
+        t0 = time.time()
+        with open(log, "w") as f:
+            rc = subprocess.call(cmd, cwd=cwd, stdout=f,
+                                 stderr=subprocess.STDOUT)
+        sec = time.time() - t0
+        if rc != 127 or "error while loading shared libraries" not in \
+                open(log).read():
+            break
+        time.sleep(5)
+    return rc, sec
 
 
 def make_case(path):
@@ -225,12 +234,40 @@ def hollow_shells(work, quick):
               % (summ["outerRadius"] * 1e6))
         shutil.copy(os.path.join(out, "profile.png"),
                     os.path.join(HERE, name + "_profile.png"))
+        pictures(case, name)
     pack(case, "denseBall", 200e-6, fraction=0.55, seed=3)
     summ, ta, out = analyse(case, "denseBall", plot=True)
     check("denseBall_noCore", summ["coreRadius"] / D, "<", 1.0, "d",
           "%.2f" % ta, "(core radius / d of a full ball)")
     shutil.copy(os.path.join(out, "profile.png"),
                 os.path.join(HERE, "denseBall_profile.png"))
+
+
+def pictures(case, name):
+    """The pvbatch slab (fig. 4 view) and 3D pictures, where ParaView and
+    an X server (xvfb-run) are available; skipped with a message if not."""
+    if not (shutil.which("pvbatch") and shutil.which("xvfb-run")):
+        print("    (pvbatch or xvfb-run missing: pictures skipped)")
+        return
+    script = os.path.join(os.environ.get("SPRAYGRANULE_DIR", ""),
+                          "applications", "utilities", "granuleAnalysis",
+                          "granulePictures.py")
+    # -positions output lives under the positions name, not a time: a
+    # link with a numeric name lets the script find it
+    root = os.path.join(case, "postProcessing", "granuleAnalysis")
+    link = os.path.join(root, "0")
+    if os.path.lexists(link):
+        os.remove(link)
+    os.symlink(name, link)
+    rc, sec = run(["xvfb-run", "-a", "pvbatch", script, case, "--time", "0"],
+                  case, os.path.join(case, "log.pictures." + name))
+    if rc == 0:
+        for png in ("slab.png", "view3d.png"):
+            shutil.copy(os.path.join(root, name, png),
+                        os.path.join(HERE, "%s_%s" % (name, png)))
+    check("pictures_" + name, 0 if rc == 0 else 1, "<", 0.5, "",
+          "%.1f" % sec, "(pvbatch exit %d, see log.pictures.%s)" % (rc, name))
+    os.remove(link)
 
 
 def run_times(work, tpDense):

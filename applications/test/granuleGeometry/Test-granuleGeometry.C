@@ -236,19 +236,20 @@ TEST(profile, uniformLatticeProfile)
     pointField x;
     scalarField r;
     makeBall("fcc", 10*d, d, x, r);
-    const packingResult res = packingDensity(x, r);
-    const voronoiResult cells = voronoiCells(x, res.hull);
-    const radialProfile prof = computeProfile(x, r, cells, res.centre, d);
+    const analysisResult a = analyse(x, r, analysisOptions());
+    EXPECT_EQ(a.profile.width, d);
 
     // Interior shells: the bulk FCC value
     for (label k = 2; k < 8; ++k)
     {
-        EXPECT_NEAR(prof.solidFraction[k], pi/(3*Foam::sqrt(2.0)), 1e-6) << k;
+        EXPECT_NEAR
+        (
+            a.profile.solidFraction[k], pi/(3*Foam::sqrt(2.0)), 1e-6
+        ) << k;
     }
 
-    const shellCore sc = shellAndCore(prof, x, r, cells, res.centre);
-    EXPECT_LT(sc.coreRadius, d);
-    EXPECT_NEAR(sc.outerRadius, 10*d, d);
+    EXPECT_LT(a.extents.coreRadius, d);
+    EXPECT_NEAR(a.extents.outerRadius, 10*d, d);
 }
 
 
@@ -260,15 +261,13 @@ TEST(profile, hollowShellExtents)
     scalarField r;
     makeBall("random", Ro, d, x, r, 0.55, Ri, 7);
 
-    const packingResult res = packingDensity(x, r);
-    const voronoiResult cells = voronoiCells(x, res.hull);
-    const radialProfile prof = computeProfile(x, r, cells, res.centre, d);
-    const shellCore sc = shellAndCore(prof, x, r, cells, res.centre);
+    const analysisResult a = analyse(x, r, analysisOptions());
+    const shellCore& sc = a.extents;
 
     Info<< "hollow shell Ri " << Ri << " Ro " << Ro << " N " << x.size()
         << ": core " << sc.coreRadius << " outer " << sc.outerRadius
         << " shell " << sc.shellThickness << " phiRef " << sc.reference
-        << " packing " << res.density << nl;
+        << " packing " << a.packing.density << nl;
 
     EXPECT_NEAR(sc.coreRadius, Ri, d);
     EXPECT_NEAR(sc.outerRadius, Ro, d);
@@ -282,11 +281,12 @@ TEST(profile, denseBallHasNoCore)
     pointField x;
     scalarField r;
     makeBall("random", 200e-6, d, x, r, 0.55, 0, 3);
-    const packingResult res = packingDensity(x, r);
-    const voronoiResult cells = voronoiCells(x, res.hull);
-    const radialProfile prof = computeProfile(x, r, cells, res.centre, d);
-    const shellCore sc = shellAndCore(prof, x, r, cells, res.centre);
-    EXPECT_LT(sc.coreRadius, d);
+    EXPECT_LT(analyse(x, r, analysisOptions()).extents.coreRadius, d);
+
+    // The sphere wall gives the same verdict
+    analysisOptions opts;
+    opts.sphereWall = true;
+    EXPECT_LT(analyse(x, r, opts).extents.coreRadius, d);
 }
 
 
@@ -337,6 +337,25 @@ TEST(spherePacking, denseAndLogNormal)
     EXPECT_NEAR(st2.solidFraction, 0.4, 5e-3);
     EXPECT_GT(st2.minGap, 0);
     EXPECT_GT(max(d)/min(d), 1.5);
+}
+
+
+TEST(spherePacking, jitteredLatticeAtHighFraction)
+{
+    packingSpec spec;
+    spec.radius = 250e-6;
+    spec.diameter = 20e-6;
+    spec.solidFraction = 0.6;
+    spec.method = "jittered";
+    pointField x;
+    scalarField d;
+    const packingStats st = packSphere(spec, x, d);
+    EXPECT_NEAR(st.solidFraction, 0.6, 1e-3);
+    EXPECT_GT(st.minGap, 0);
+    for (const point& p : x)
+    {
+        ASSERT_LE(mag(p), 250e-6 - 10e-6 + 1e-12);
+    }
 }
 
 
