@@ -29,10 +29,13 @@ Description
     and postProcessing/granuleAnalysis/timeSeries.csv (+ packingDensity.png)
     from all the times analysed so far.
 
-    All times are read and analysed before anything is written, and each
-    time's folder is written under a temporary name and then renamed: a bad
-    input (no cloud, fewer than 4 particles, a decomposed case without
-    -parallel) stops the run with a message, a non-zero exit and no output.
+    Without -time or -latestTime every time is analysed and times without
+    the cloud (before the injection) are skipped; a time chosen explicitly
+    must have it. All times are read and analysed before anything is
+    written, and each time's folder is written under a temporary name and
+    then renamed: a bad input (no cloud, fewer than 4 particles, a
+    decomposed case without -parallel) stops the run with a message, a
+    non-zero exit and no output.
 
 Usage
     \verbatim
@@ -374,6 +377,13 @@ int main(int argc, char *argv[])
         const bool decomposed =
             !Pstream::parRun() && isDir(args.path()/"processor0");
 
+        // Times the user chose must have the cloud
+        bool explicitTimes = false;
+        for (const word opt : {"time", "latestTime", "constant", "withZero"})
+        {
+            explicitTimes = explicitTimes || args.found(opt);
+        }
+
         // A polyMesh is all the particle tracking needs
         Info<< "Create polyMesh for time = " << runTime.timeName() << nl;
         polyMesh mesh
@@ -396,7 +406,15 @@ int main(int argc, char *argv[])
             granuleCase g;
             g.name = runTime.timeName();
             g.time = runTime.value();
-            if (!readCloud(mesh, cloudName, g.x, g.d))
+            const bool found = readCloud(mesh, cloudName, g.x, g.d);
+            if (!found && !explicitTimes)
+            {
+                // All times by default: those before the injection have
+                // no cloud and are not an error
+                Info<< "    no cloud " << cloudName << ": skipped" << nl;
+                continue;
+            }
+            if (!found)
             {
                 FatalErrorInFunction
                     << "No cloud " << cloudName << " at time "
@@ -425,8 +443,16 @@ int main(int argc, char *argv[])
         if (cases.empty())
         {
             FatalErrorInFunction
-                << "No time selected (see -time, -latestTime)"
-                << exit(FatalError);
+                << "No selected time has a cloud " << cloudName
+                << " (see -time, -latestTime, -cloud)";
+            if (decomposed)
+            {
+                FatalError
+                    << nl << "    The case is decomposed (processor0/"
+                    << " exists): run with -parallel, or reconstructPar"
+                    << " first";
+            }
+            FatalError << exit(FatalError);
         }
     }
 

@@ -81,6 +81,18 @@ def spheres(source, size_array="d"):
     return g
 
 
+def cut_open(source, c):
+    """Keep the half x < c[0]: the plane x = c[0] cuts the granule open."""
+    half = Clip(Input=source, ClipType="Plane")
+    half.ClipType.Origin = c
+    half.ClipType.Normal = [1, 0, 0]
+    try:
+        half.Invert = 1
+    except AttributeError:
+        pass
+    return half
+
+
 def colour(display, view, title):
     ColorBy(display, ("POINTS", "localSolidFraction"))
     lut = GetColorTransferFunction("localSolidFraction")
@@ -146,14 +158,7 @@ def main():
     Hide(balls, view)
 
     # 3D: the granule cut open at x = xc, and the liquid surface
-    half = Clip(Input=pts, ClipType="Plane")
-    half.ClipType.Origin = c
-    half.ClipType.Normal = [1, 0, 0]
-    try:
-        half.Invert = 1
-    except AttributeError:
-        pass
-    balls3 = spheres(half)
+    balls3 = spheres(cut_open(pts, c))
     disp3 = Show(balls3, view)
     colour(disp3, view, "Vp/Vvoronoi")
 
@@ -172,13 +177,7 @@ def main():
         surf = Contour(Input=reader, ContourBy=["POINTS", a.alpha],
                        Isosurfaces=[0.5])
         # Cut open like the particles, so that they show through
-        surf = Clip(Input=surf, ClipType="Plane")
-        surf.ClipType.Origin = c
-        surf.ClipType.Normal = [1, 0, 0]
-        try:
-            surf.Invert = 1
-        except AttributeError:
-            pass
+        surf = cut_open(surf, c)
         sdisp = Show(surf, view)
         ColorBy(sdisp, None)
         sdisp.DiffuseColor = [0.2, 0.7, 0.3]
