@@ -59,5 +59,20 @@ volVectorField cloudForce
     extrapolatedCalculatedFvPatchVectorField::typeName
 );
 
+// How the explicit reaction enters: 'cell' (eq. 11 as printed) or
+// 'massWeighted' (spread by mass over the cell and its face neighbours)
+const word cloudCoupling
+(
+    runTime.controlDict().getOrDefault<word>("cloudCoupling", "massWeighted")
+);
+if (cloudCoupling != "cell" && cloudCoupling != "massWeighted")
+{
+    FatalIOErrorInFunction(runTime.controlDict())
+        << "Entry 'cloudCoupling' = " << cloudCoupling << " in dictionary "
+        << runTime.controlDict().name() << " is not one of"
+        << " (cell massWeighted)" << exit(FatalIOError);
+}
+const bool cloudCouplingSpread(cloudCoupling == "massWeighted");
+
 // Implicit part of the cloud's momentum source (zero without a cloud)
 tmp<fvVectorMatrix> cloudSU(new fvVectorMatrix(U, dimForce));

@@ -4,7 +4,9 @@ if (cloudPtr.valid())
 {
     sprayGranuleCloud& cloud = cloudPtr();
 
-    #include "setParcelAlphaIfAvailable.H"
+    // Parcels carry the liquid fraction at their position: every contact
+    // (effective cohesion, eqs. 15-16), also across processors, reads it
+    setParcelAlpha(cloud, alpha1);
 
     cloud.evolve();
 
@@ -17,4 +19,13 @@ if (cloudPtr.valid())
     cloudForce.primitiveFieldRef() = -cloudSU().source()/mesh.V();
     cloudForce.correctBoundaryConditions();
     cloudSU.ref().source() = Zero;
+
+    // Eq. 11 puts the reaction in the particle's own cell; 'massWeighted'
+    // spreads it by mass over the cell and its face neighbours (total kept),
+    // so the reaction of a capillary force lands on the liquid, not on a
+    // gas-filled cell (massWeightedSpread.H)
+    if (cloudCouplingSpread)
+    {
+        cloudForce = sprayGranule::massWeightedSpread(cloudForce, rho);
+    }
 }

@@ -37,6 +37,7 @@ Description
 #include "sprayGranuleCloud.H"
 #include "evaporationModel.H"
 #include "interfaceCurvature.H"
+#include "massWeightedSpread.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
