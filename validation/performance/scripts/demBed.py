@@ -11,6 +11,8 @@ collapse from a lattice then packed, in one invocation:
                 one sub-cycle per 4e-8 s step), the first STOCK_STEPS steps
                 of the collapse (the stock figure of the README is the same
                 window);
+  (d) adaptive: (a) with adaptiveSubSteps (ADAPTIVE below), compared with
+                (a): packing density at the end, CPU time saved;
   (c) LIGGGHTS: the reference's in.liggghts (Debian package liggghts,
                 installed if missing), the two segments of NSTEPS steps.
 
@@ -45,6 +47,12 @@ NSTEPS = 20000      # DEM steps per segment (engine, LIGGGHTS)
 STOCK_STEPS = 500   # DEM steps of the stock run
 NPART = 5184
 
+# Adaptive sub-steps (item 5): bounds and resolution
+ADAPTIVE = dict(minSubSteps=10, maxSubSteps=1000, rayleighFraction=0.3,
+                collisionResolutionSteps=20)
+
+TOL_PACKING = 0.01  # relative change of the final packing density
+
 TARGET_LIGGGHTS = 1.0
 TARGET_STOCK = 20.0
 
@@ -64,8 +72,8 @@ def positions(run_dir):
                    cwd=run_dir, stdout=subprocess.DEVNULL, check=True)
 
 
-def run_engine(out):
-    d = os.path.join(out, "engine")
+def run_engine(out, adaptive=False):
+    d = os.path.join(out, "engine" + ("Adaptive" if adaptive else ""))
     if os.path.exists(d):
         shutil.rmtree(d)
     shutil.copytree(ENGINE_CASE, d)
@@ -74,8 +82,17 @@ def run_engine(out):
                 os.path.join(d, "constant"))
     kcp = os.path.join(d, "constant", "kinematicCloudProperties")
     s = open(kcp).read()
-    s = (s.replace("@COLLISIONMODEL@", "granularCollision")
-         .replace("@NSUB@", str(NSUB)).replace("@CRS@", "50"))
+    s = s.replace("@COLLISIONMODEL@", "granularCollision")
+    if adaptive:
+        s = (s.replace("@MINSUB@", str(ADAPTIVE["minSubSteps"]))
+             .replace("@MAXSUB@", str(ADAPTIVE["maxSubSteps"]))
+             .replace("@ADAPTIVE@", "yes")
+             .replace("@RAYLEIGH@", str(ADAPTIVE["rayleighFraction"]))
+             .replace("@CRS@", str(ADAPTIVE["collisionResolutionSteps"])))
+    else:
+        s = (s.replace("@MINSUB@", str(NSUB)).replace("@MAXSUB@", str(NSUB))
+             .replace("@ADAPTIVE@", "no").replace("@RAYLEIGH@", "0.2")
+             .replace("@CRS@", "50"))
     open(kcp, "w").write(s)
     cd = os.path.join(d, "system", "controlDict")
     s = open(cd).read()
@@ -111,6 +128,10 @@ def run_engine(out):
     return dict(
         collapse=n*NSTEPS/tCollapse, packed=n*NSTEPS/tPacked,
         collapseWall=n*NSTEPS/wCollapse, packedWall=n*NSTEPS/wPacked,
+        cpu=rows[-1][6],
+        nSub=sum(int(m.group(1)) for m in
+                 (re.match(r"^\s+granularCollision: (\d+) sub-steps", l)
+                  for l in open(os.path.join(d, "log.run"))) if m),
         wall=wall, rss=rss, n=n,
         KE=(rows[nFluid - 1][2], rows[-1][2]),
         contacts=(rows[nFluid - 1][3], rows[-1][3]),
@@ -198,6 +219,7 @@ def main():
     os.makedirs(args.out, exist_ok=True)
 
     e = run_engine(args.out)
+    a = run_engine(args.out, adaptive=True)
     s = run_stock(args.out)
     lg = run_liggghts(args.out)
     lgSource = "measured"
@@ -207,10 +229,16 @@ def main():
 
     rows = []
     fails = 0
-    if e is None or s is None:
-        print("FAIL demBed: a run failed (engine %s, stock %s)"
-              % (e is not None, s is not None))
+    if e is None or s is None or a is None:
+        print("FAIL demBed: a run failed (engine %s, adaptive %s, stock %s)"
+              % (e is not None, a is not None, s is not None))
         return 1
+
+    # Packing: the bed's mass and cross-section are fixed, so its solid
+    # fraction goes as 1/height and the relative change of the mean height
+    # is the relative change of the packing density
+    dPacking = abs(a["zMean"][1] - e["zMean"][1])/e["zMean"][1]
+    saving = 1 - a["cpu"]/e["cpu"]
 
     rEL = e["packed"]/lg["packed"]
     rES = e["collapse"]/s["collapse"]
@@ -231,6 +259,13 @@ def main():
           "%.3g / %.3g, stock %.3g, LIGGGHTS %.3g / %.3g"
           % (e["collapseWall"], e["packedWall"], s["collapseWall"],
              lg["collapseWall"], lg["packedWall"]))
+    print("  adaptive %d sub-steps instead of %d (resolution %d, %g t_R cap):"
+          " CPU %.1f s instead of %.1f s (%.0f%% saved); end: %d contacts "
+          "(fixed %d), zMean %.5g m (fixed %.5g m)"
+          % (a["nSub"], e["nSub"], ADAPTIVE["collisionResolutionSteps"],
+             ADAPTIVE["rayleighFraction"], a["cpu"], e["cpu"], 100*saving,
+             a["contacts"][1], e["contacts"][1], a["zMean"][1],
+             e["zMean"][1]))
     print("  peak memory of the engine run %.3g MB, %.3g kB per particle "
           "(mostly OpenFOAM's mesh and libraries)"
           % (e["rss"]/1e6, e["rss"]/e["n"]/1e3))
@@ -254,6 +289,9 @@ def main():
          e["wall"] + s["wall"]),
         ("engine_peak_memory_per_particle", e["rss"]/e["n"], "", "B",
          e["wall"]),
+        ("engine_adaptive_cpu_saving", saving, "", "-", a["wall"]),
+        ("engine_adaptive_packing_change", dPacking,
+         "<= %g" % TOL_PACKING, "-", a["wall"]),
     ]
     with open(args.csv, "w") as f:
         f.write("quantity,value,target,unit,runtime_s\n")
@@ -267,6 +305,10 @@ def main():
         (rES >= TARGET_STOCK,
          "demBed engine/stock pairCollision, collapse, serial: %.3g "
          "(target >= %g)" % (rES, TARGET_STOCK)),
+        (dPacking <= TOL_PACKING,
+         "demBed adaptive sub-steps: packing density change %.3g against "
+         "the fixed 4e-8 s step (tolerance %g), %.0f%% CPU saved"
+         % (dPacking, TOL_PACKING, 100*saving)),
     ):
         print("%s %s" % ("PASS" if ok else "FAIL", text))
         fails += 0 if ok else 1

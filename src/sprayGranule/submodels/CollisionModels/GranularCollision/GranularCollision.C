@@ -149,6 +149,19 @@ void Foam::GranularCollision<CloudType>::buildList()
     xBuild_ = x_;
     ++nBuilds_;
 
+    const label nW = wallPoint_.size();
+    wallCand_.clear();
+    for (label i = 0; i < n; ++i)
+    {
+        for (label wi = 0; wi < nW; ++wi)
+        {
+            if (((x_[i] - wallPoint_[wi]) & wallNormal_[wi]) < r_[i] + skin_)
+            {
+                wallCand_.append(i*nW + wi);
+            }
+        }
+    }
+
     if (n == 0)
     {
         return;
@@ -260,11 +273,8 @@ Foam::label Foam::GranularCollision<CloudType>::evaluateForces
     label nContacts = 0;
     scalar vn2Max = 0;
 
-    for (label i = 0; i < n; ++i)
-    {
-        F_[i] = Ffluid_[i];
-        T_[i] = Zero;
-    }
+    // F_ and T_ hold the fluid force and zero on entry (set by the caller
+    // in its drift loop, which saves a pass over the arrays)
 
     // The law's coefficients without the cohesion, which depends on the
     // pair's alpha (eqs. 15-16, the same pure function as parameters())
@@ -341,43 +351,42 @@ Foam::label Foam::GranularCollision<CloudType>::evaluateForces
     {
         const granularContactCoeffs& wc = wallCoeffsPtr_();
 
-        for (label i = 0; i < n; ++i)
+        for (const label iw : wallCand_)
         {
-            for (label wi = 0; wi < nW; ++wi)
+            const label i = iw/nW;
+            const label wi = iw - i*nW;
+            vector& xi = wallXi_[iw];
+            const scalar d = (x_[i] - wallPoint_[wi]) & wallNormal_[wi];
+
+            if (d >= r_[i])
             {
-                vector& xi = wallXi_[i*nW + wi];
-                const scalar d = (x_[i] - wallPoint_[wi]) & wallNormal_[wi];
-
-                if (d >= r_[i])
-                {
-                    xi = Zero;
-                    continue;
-                }
-
-                const contactLaws::contactGeometry g =
-                    contactLaws::makeWallContactGeometry
-                    (
-                        x_[i],
-                        x_[i] - d*wallNormal_[wi],
-                        r_[i],
-                        v_[i],
-                        w_[i],
-                        Zero
-                    );
-
-                const contactLaws::contactForce cf =
-                    contactLaws::granularContact
-                    (
-                        g,
-                        wc.parameters(alpha_[i], alpha_[i]),
-                        dt,
-                        xi
-                    );
-
-                F_[i] += cf.total();
-                T_[i] += (-r_[i]*g.n) ^ cf.Ft;
-                vn2Max = max(vn2Max, sqr(g.vRel & g.n));
+                xi = Zero;
+                continue;
             }
+
+            const contactLaws::contactGeometry g =
+                contactLaws::makeWallContactGeometry
+                (
+                    x_[i],
+                    x_[i] - d*wallNormal_[wi],
+                    r_[i],
+                    v_[i],
+                    w_[i],
+                    Zero
+                );
+
+            const contactLaws::contactForce cf =
+                contactLaws::granularContact
+                (
+                    g,
+                    wc.parameters(alpha_[i], alpha_[i]),
+                    dt,
+                    xi
+                );
+
+            F_[i] += cf.total();
+            T_[i] += (-r_[i]*g.n) ^ cf.Ft;
+            vn2Max = max(vn2Max, sqr(g.vRel & g.n));
         }
     }
 
@@ -829,6 +838,8 @@ void Foam::GranularCollision<CloudType>::collide()
             v_[i] += (0.5*h*invM_[i])*F_[i];
             w_[i] += (0.5*h*invI_[i])*T_[i];
             x_[i] += h*v_[i];
+            F_[i] = Ffluid_[i];
+            T_[i] = Zero;
 
             if (magSqr(x_[i] - xBuild_[i]) > halfSkinSqr)
             {

@@ -238,6 +238,11 @@ class GranularCollision
             //- Wall histories, nWalls per particle
             DynamicList<vector> wallXi_;
 
+            //- (particle, wall) pairs within the skin at the last list
+            //  build, as index i*nWalls + wall: no other can touch before
+            //  the next build
+            DynamicList<label> wallCand_;
+
             //- Cell list: head of each bin and the next particle in it
             DynamicList<label> binHead_;
             DynamicList<label> binNext_;
@@ -286,8 +291,9 @@ class GranularCollision
         //- Build the Verlet list, carrying the histories over
         void buildList();
 
-        //- Contact forces and torques at the current state; the history
-        //  advances by dt (0: evaluate only)
+        //- Add the contact forces and torques at the current state to F_
+        //  and T_ (which the caller sets to the fluid force and zero); the
+        //  history advances by dt
         label evaluateForces(const scalar dt);
 
         //- Sub-steps for the fluid step deltaT
