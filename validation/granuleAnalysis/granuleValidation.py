@@ -191,8 +191,15 @@ def random_dense(work):
     parts = particles(out)
     shutil.copy(os.path.join(out, "profile.png"),
                 os.path.join(HERE, "randomDense_profile.png"))
+    srad, _, _ = analyse(case, "dense", shift=0.5,
+                         extra=["-shiftMethod", "radial"])
     s10, _, _ = analyse(case, "dense", shift=1.0)
     n = int(s05["nParticles"])
+    report("randomDense_phiHull_s0.5_radial", srad["packingDensity"], "")
+    check("randomDense_radialVsNormalShift", abs(srad["packingDensity"]
+          / s05["packingDensity"] - 1) * 100, "<", 1.0, "%", "",
+          "(radial %.4f vs normal %.4f: the same on a ball)"
+          % (srad["packingDensity"], s05["packingDensity"]))
     report("randomDense_N", n, "")
     report("randomDense_phiHull_s0.5", s05["packingDensity"], "",
            "%.2f" % ta)
@@ -206,7 +213,7 @@ def random_dense(work):
                 and p["radius"] < R - 3 * D]
     vp = sum(PI / 6 * p["d"] ** 3 for p in interior)
     vv = sum(p["voronoiVolume"] for p in interior)
-    report("randomDense_phiVoronoiBulk", vp / vv, "")
+    report("randomDense_phiVoronoiBulkValue", vp / vv, "")
     check("randomDense_phiVoronoiBulk", abs(vp / vv / 0.6 - 1) * 100, "<",
           5.0, "%", "", "(bulk r < R - 3d: %.4f vs 0.6)" % (vp / vv))
     tiling = abs(sum(p["voronoiVolume"] for p in parts) / s05["hullVolume"]
