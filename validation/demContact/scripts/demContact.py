@@ -280,7 +280,7 @@ def rolling(work, v0=0.01, mu=0.3, kappa=1e3, steps=50):
                 tMeet=tMeet, runtime=runtime, series=series, mu=mu, g=gEff)
 
 
-def agglomerate(work, np_):
+def agglomerate(work, np_, steps=50, endTime=3e-5):
     """A cohesive, frictional, compressed cluster of 360 particles of 10 um
     (lattice spacing 0.98 d, positions perturbed by up to 2% of d) across
     the processor boundary at x = 100 um; the left half of the box is
@@ -303,9 +303,10 @@ def agglomerate(work, np_):
                                      + 0.02 * d * (rnd.random() - 0.5)
                                      for m in range(3)))
     alpha = 'nonuniform List<scalar> 16(%s)' % ' '.join(['1 1 0 0'] * 4)
-    case = os.path.join(work, 'agglomerate_np%d' % np_)
+    case = os.path.join(work, 'agglomerate_np%d_N%d' % (np_, steps))
     runtime = run_case(
-        case, [(lattice[0], (0, 0, 0), d)], 3e-5, 1e-6, np_=np_,
+        case, [(lattice[0], (0, 0, 0), d)], endTime, 1e-6, np_=np_,
+        STEPS=steps,
         cluster=lattice, GAMMA=1.0, KAPPA=1e3, MU=0.5, OMEGAWET=2e4,
         OMEGADRY=1.5e5, ALPHA=alpha, WRITEINTERVAL=10)
     roots = ([case] if np_ == 1 else
@@ -314,16 +315,20 @@ def agglomerate(work, np_):
     for root in roots:
         tds = time_dirs(root)
         for store, (t, name) in ((first, tds[0]), (last, tds[-1])):
-            c = read_cloud(root, name, fields=('origProcId', 'origId'))
-            for x, p, i in zip(c['positions'], c['origProcId'], c['origId']):
-                store[(p, i)] = x
+            c = read_cloud(root, name, fields=('origProcId', 'origId', 'U'))
+            for x, p, i, u in zip(c['positions'], c['origProcId'],
+                                  c['origId'], c['U']):
+                store[(p, i)] = (x, u)
     # Identify each particle by its lattice site (it moves far less than
     # the spacing over the first written steps)
     final = {}
-    for key, x in first.items():
+    vel = {}
+    for key, (x, _) in first.items():
         m = min(range(len(lattice)), key=lambda q: sep(lattice[q], x))
-        final[m] = last[key]
-    return final, len(last), runtime, lattice
+        final[m], vel[m] = last[key]
+    ke = sum(0.5 * RHO * math.pi / 6 * d**3 * sum(c * c for c in u)
+             for u in vel.values())
+    return final, len(last), runtime, lattice, ke
 
 
 def bad_input(work):
@@ -501,6 +506,29 @@ def plots(out, sweep, damped, blend, roll):
         plt.close(fig)
 
 
+def plotAgglomerate(out, sweep):
+    try:
+        import matplotlib
+        matplotlib.use('Agg')
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+    n = [q['n'] for q in sweep]
+    for a, x in ((ax[0], n), (ax[1], [q['runtime'] for q in sweep])):
+        a.loglog(x, [q['dx'] for q in sweep], 'o-', label='max position error / d')
+        a.loglog(x, [abs(q['dke']) for q in sweep], 's-',
+                 label='|kinetic energy error|')
+        a.set_ylabel('error against 400 steps per contact')
+        a.legend()
+    ax[0].set_xlabel('collisionResolutionSteps')
+    ax[1].set_xlabel('wall-clock time of sprayGranuleFoam [s]')
+    ax[0].set_title('compressed cohesive agglomerate, 360 particles, 10 us')
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, 'agglomerateConvergence.png'), dpi=120)
+    plt.close(fig)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument('--quick', action='store_true')
@@ -601,8 +629,8 @@ def main():
 
     # 6. Parallel: the agglomerate on 1 and on 2 processors
     if not a.quick:
-        ser, nSer, tSer, n0 = agglomerate(work, 1)
-        par, nPar, tPar, _ = agglomerate(work, 2)
+        ser, nSer, tSer, n0, _ = agglomerate(work, 1)
+        par, nPar, tPar, _, _ = agglomerate(work, 2)
         moved = max(sep(ser[m], n0[m]) for m in ser) / 1e-5
         dev = max(sep(ser[m], par[m]) for m in ser if m in par) / 1e-5
         N0 = len(n0)
@@ -616,6 +644,29 @@ def main():
         rep.failed += 0 if ok else 1
         rep.record('agglomerate_particles_np2', nPar, N0, '-', tPar)
         rep.record('agglomerate_maxDisplacement', moved, None, 'd', tSer)
+
+        # Error against steps per contact and run time for many bodies:
+        # the agglomerate after 10 us against a 400-steps-per-contact run
+        ref_, _, tRef, _, keRef = agglomerate(work, 1, 400, 1e-5)
+        aggSweep = []
+        for n in (10, 20, 50, 100, 200):
+            x, _, t, _, ke = agglomerate(work, 1, n, 1e-5)
+            dx = max(sep(x[m], ref_[m]) for m in ref_) / 1e-5
+            aggSweep.append(dict(n=n, dx=dx, dke=ke / keRef - 1, runtime=t))
+            rep.record('agglomerate_positionError_N%d' % n, dx, 0, 'd', t)
+            rep.record('agglomerate_kineticEnergyError_N%d' % n, ke / keRef - 1,
+                       0, '-', t)
+            print('    agglomerate N = %3d: position error %.3e d, kinetic '
+                  'energy error %+.3e, run time %.2f s (reference N = 400: '
+                  '%.2f s)' % (n, dx, ke / keRef - 1, t, tRef))
+        # A compressed start (2% overlaps): resolved from the first step only
+        # because granularContact checks the initial overlaps (without that
+        # check the error at 50 steps was 4e-2 d and 1.6e-2 in energy)
+        a50 = next(q for q in aggSweep if q['n'] == 50)
+        rep.check('agglomerate kinetic energy at 50 steps/contact',
+                  1 + a50['dke'], 1.0, 0.01, '-', a50['runtime'],
+                  what='(against 400 steps/contact, 360 particles, 10 us)')
+        plotAgglomerate(out, aggSweep)
         rep.record('agglomerate_maxPositionDifference_np2', dev, 0, 'd', tPar)
 
     # Bad input: a FatalIOError naming the keyword and the file, or a warning

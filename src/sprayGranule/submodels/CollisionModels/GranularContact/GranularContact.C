@@ -18,8 +18,57 @@ Foam::GranularContact<CloudType>::GranularContact
 )
 :
     PairModel<CloudType>(dict, cloud, typeName),
-    coeffs_(this->coeffDict())
+    coeffs_(this->coeffDict()),
+    started_(false)
 {}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::GranularContact<CloudType>::noteInitialOverlaps() const
+{
+    typedef typename CloudType::parcelType parcelType;
+
+    const CloudType& cloud = this->owner();
+
+    if (cloud.size() > maxDirectCheck)
+    {
+        Info<< typeName << ": more than " << maxDirectCheck << " parcels on"
+            << " a processor; the initial overlaps are not checked, the"
+            << " first step's sub-cycles ignore them" << endl;
+        return;
+    }
+
+    DynamicList<const parcelType*> ps(cloud.size());
+    for (const parcelType& p : cloud)
+    {
+        ps.append(&p);
+    }
+
+    forAll(ps, i)
+    {
+        const parcelType& pA = *ps[i];
+        for (label j = i + 1; j < ps.size(); ++j)
+        {
+            const parcelType& pB = *ps[j];
+            const scalar dMax = 0.5*(pA.d() + pB.d());
+            if (magSqr(pA.position() - pB.position()) < sqr(dMax))
+            {
+                coeffs_.noteContact
+                (
+                    contactLaws::makeContactGeometry
+                    (
+                        pA.position(), pB.position(),
+                        0.5*pA.d(), 0.5*pB.d(),
+                        Zero, Zero, Zero, Zero
+                    ),
+                    pA.mass()*pB.mass()/(pA.mass() + pB.mass())
+                );
+            }
+        }
+    }
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -36,6 +85,12 @@ Foam::label Foam::GranularContact<CloudType>::nSubCycles() const
 {
     // Smallest pair of the smallest particles: m* = m/2, rBar = r/2; the
     // worst relative speed is twice the largest surface speed
+    if (!started_)
+    {
+        noteInitialOverlaps();
+        started_ = true;
+    }
+
     return coeffs_.nSubCycles(typeName, this->owner(), false);
 }
 
@@ -65,6 +120,8 @@ void Foam::GranularContact<CloudType>::evaluatePair
         // drop them, so the history restarts at the next contact
         return;
     }
+
+    coeffs_.noteContact(g, pA.mass()*pB.mass()/(pA.mass() + pB.mass()));
 
     vector& xiAB =
         pA.collisionRecords().matchPairRecord

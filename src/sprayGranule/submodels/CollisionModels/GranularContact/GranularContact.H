@@ -40,6 +40,13 @@ Description
 
     One parcel is one particle (nParticle is ignored), radius d/2.
 
+    The sub-cycles follow the Hertz contact time at the largest of the
+    relative surface speed, the speed of the cohesive well and the speed
+    equivalent to the largest elastic energy stored in a contact
+    (granularContactCoeffs). For the first step, before any contact has
+    been evaluated, the initial overlaps are checked over all local pairs
+    once, so that a compressed start is resolved from its first step.
+
 Usage
     In constant/<cloud>Properties:
     \verbatim
@@ -110,6 +117,23 @@ class GranularContact
 
         //- The checked coefficients and the sub-cycle choice
         granularContactCoeffs coeffs_;
+
+        //- True once the first sub-cycle choice has been made
+        mutable bool started_;
+
+
+    // Private Member Functions
+
+        //- Before the first step no contact has been evaluated: note the
+        //  stored elastic energy of the initial overlaps directly (all
+        //  local pairs, once; skipped above maxDirectCheck parcels)
+        void noteInitialOverlaps() const;
+
+
+    // Private static data
+
+        //- Largest local cloud for the one-off all-pairs overlap check
+        static const label maxDirectCheck = 20000;
 
 
 public:

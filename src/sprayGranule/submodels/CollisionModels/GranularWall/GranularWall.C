@@ -41,6 +41,8 @@ void Foam::GranularWall<CloudType>::evaluateSite
         g.area = 0;
     }
 
+    coeffs_.noteContact(g, p.mass());
+
     // The wall record is keyed by the site's position relative to the
     // particle, as in OpenFOAM's wall models
     vector& xi =

@@ -44,7 +44,8 @@ Foam::granularContactCoeffs::granularContactCoeffs(const dictionary& dict)
     ),
     nSubCyclesOld_(-1),
     vRef_(0),
-    tRef_(-GREAT)
+    tRef_(-GREAT),
+    vElastic_(0)
 {
     if (omegaWet_ > omegaDry_)
     {

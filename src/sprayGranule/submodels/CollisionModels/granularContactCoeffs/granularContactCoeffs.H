@@ -24,7 +24,10 @@ Description
     v_max the largest relative surface speed (translation and rotation) in
     the cloud, remembered for two contact times (a pair slows down during
     its contact, but the contact keeps the duration of its impact speed),
-    and v_coh = sqrt(2 W/m*) the speed a pair at rest reaches
+    raised to the speed sqrt(2 E_el/m*) equivalent to the largest elastic
+    energy stored in a contact during the last fluid step (a preloaded
+    contact in a packing at rest oscillates like an impact that reached
+    its overlap), and v_coh = sqrt(2 W/m*) the speed a pair at rest reaches
     falling into the cohesive well, of depth W = (pi/5) omega rBar h_eq^2
     with h_eq = (3 pi omega sqrt(rBar)/Ebar)^2 (small-overlap form of the
     balance (2/3) Ebar sqrt(rBar) h^{3/2} = omega A(h)). Without v_coh a
@@ -115,6 +118,10 @@ class granularContactCoeffs
         //- Time at which vRef_ was set [s]
         mutable scalar tRef_;
 
+        //- Largest speed equivalent to a contact's stored elastic energy
+        //  since the last sub-cycle choice, sqrt(2 E_el/m*) [m/s]
+        mutable scalar vElastic_;
+
 
 public:
 
@@ -172,6 +179,18 @@ public:
             const scalar alphaJ
         ) const;
 
+        //- Note a contact's stored elastic energy for the next sub-cycle
+        //  choice (called by the models for every contact they evaluate)
+        void noteContact
+        (
+            const contactLaws::contactGeometry& g,
+            const scalar mStar
+        ) const
+        {
+            const scalar E = contactLaws::hertzEnergy(Ebar(), g.rBar, g.h);
+            vElastic_ = max(vElastic_, sqrt(2*E/mStar));
+        }
+
         //- Speed a pair at rest gains in the cohesive well [m/s]
         scalar cohesiveSpeed(const scalar mStar, const scalar rBar) const;
 
@@ -199,7 +218,8 @@ public:
         //- Collision sub-cycles of a cloud's contacts: between particles
         //  (wall = false: the smallest pair, m* = m_min/2, rBar = r_min/2,
         //  twice the largest surface speed) or with a wall (wall = true:
-        //  m* = m_min, rBar = r_min, the largest surface speed). Collective:
+        //  m* = m_min, rBar = r_min, the largest surface speed), raised to
+        //  the stored-energy speed of noteContact. Collective:
         //  every processor must call it.
         template<class CloudType>
         label nSubCycles
@@ -218,6 +238,10 @@ public:
 
             const scalar f = wall ? 1 : 0.5;
 
+            // Stored elastic energy of the last fluid step's contacts
+            const scalar vElastic = returnReduce(vElastic_, maxOp<scalar>());
+            vElastic_ = 0;
+
             return nSubCycles
             (
                 who,
@@ -225,7 +249,7 @@ public:
                 cloud.time().deltaTValue(),
                 f*ext.mMin,
                 f*ext.rMin,
-                ext.vMax/f,
+                max(ext.vMax/f, vElastic),
                 ext.rMin,
                 ext.rhoMax
             );
