@@ -4,7 +4,7 @@
 collapse from a lattice then packed, in one invocation:
 
   (a) engine:   granularCollisionDriver, collisionModel granularCollision
-                (fluid step 100 DEM steps, 100 fixed sub-steps), collapse
+                (fluid step 200 DEM steps, 200 fixed sub-steps), collapse
                 segment then packed segment of NSTEPS DEM steps each;
   (b) stock:    Debian's icoUncoupledKinematicParcelFoam on the reference's
                 openfoam-stock case (pairCollision + pairSpringSliderDashpot,
@@ -42,7 +42,7 @@ BENCH = "/work/shared/bench/dem-bed"
 ENGINE_CASE = os.path.join(HERE, "..", "demBed", "engine")
 
 DT = 4e-8
-NSUB = 100          # DEM steps per fluid step of the engine
+NSUB = 200          # DEM steps per fluid step of the engine (8e-6 s)
 NSTEPS = 20000      # DEM steps per segment (engine, LIGGGHTS)
 STOCK_STEPS = 500   # DEM steps of the stock run
 NPART = 5184

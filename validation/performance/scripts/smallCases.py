@@ -52,6 +52,9 @@ TOL_BED = {"KE": 0.15, "contacts": 0.25, "position": 0.05}
 # make the KE check fail (the checks can fail)
 PERTURB_GAMMA = 0.01
 
+# Restart: the written fields carry 8 digits
+TOL_RESTART = 1e-5
+
 D = 2e-5
 
 
@@ -155,6 +158,57 @@ def run(name, path, out, gammaFactor=1.0):
     return rc, rows, wall
 
 
+def parse(log):
+    rows = []
+    pat = re.compile(r"^DEM t (\S+) parcels (\d+) KE (\S+) contacts (\d+) ")
+    for line in open(log):
+        m = pat.match(line)
+        if m:
+            rows.append((float(m.group(1)), float(m.group(3)),
+                         int(m.group(4))))
+    return rows
+
+
+def restart_check(out):
+    """The cluster by the engine, written half-way and restarted from
+    there: the histories and forces come back from the parcels' fields
+    (collision records, f, torque), so the second half must repeat the
+    continuous run up to the restart files' precision (writePrecision 8)."""
+    src = os.path.join(out, "cluster_engine")
+    d = os.path.join(out, "cluster_engine_restart")
+    if os.path.exists(d):
+        shutil.rmtree(d)
+    shutil.copytree(src, d, ignore=shutil.ignore_patterns("[1-9]*", "0.*"))
+    cd = os.path.join(d, "system", "controlDict")
+    s = open(cd).read().replace("1000000;", "50;")
+    open(cd, "w").write(s)
+    with open(os.path.join(d, "log.full"), "w") as log:
+        rc1 = subprocess.run(["granularCollisionDriver", "-case", d],
+                             stdout=log, stderr=subprocess.STDOUT).returncode
+    s = open(cd).read().replace("startFrom       startTime;",
+                                "startFrom       latestTime;")
+    open(cd, "w").write(s)
+    shutil.rmtree(os.path.join(d, "2e-05"), ignore_errors=True)
+    with open(os.path.join(d, "log.restart"), "w") as log:
+        rc2 = subprocess.run(["granularCollisionDriver", "-case", d],
+                             stdout=log, stderr=subprocess.STDOUT).returncode
+    full = parse(os.path.join(d, "log.full"))
+    rest = parse(os.path.join(d, "log.restart"))
+    if rc1 or rc2 or len(full) != 100 or len(rest) != 50:
+        print("FAIL restart run: rc %d/%d, %d/%d steps"
+              % (rc1, rc2, len(full), len(rest)))
+        return 1
+    keMax = max(r[1] for r in full)
+    dKE = max(abs(a[1] - b[1]) for a, b in zip(full[50:], rest))/keMax
+    dC = max(abs(a[2] - b[2]) for a, b in zip(full[50:], rest))
+    ok = dKE <= TOL_RESTART and dC == 0
+    print("%s restart: cluster restarted half-way repeats the continuous run"
+          " to %.3g of max KE (tolerance %g, write precision 8), contacts "
+          "differ by %d (tolerance 0)"
+          % ("PASS" if ok else "FAIL", dKE, TOL_RESTART, dC))
+    return 0 if ok else 1
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--out", default=os.path.join(HERE, "..", "run"))
@@ -214,6 +268,9 @@ def main():
             fails += 0 if ok else 1
         print("     %s: %d fluid steps, wall time engine %.2f s, stock "
               "%.2f s" % (name, len(e), wE, wS))
+    if "cluster" in args.cases.split(","):
+        fails += restart_check(args.out)
+
     # The checks can fail: the cluster with a perturbed stock damping
     rcE, e, _ = run("cluster", "engine", args.out)
     rcS, s, _ = run("cluster", "stock", args.out, 1 + PERTURB_GAMMA)

@@ -17,8 +17,10 @@ Description
 
     One fluid step of the cloud (CollidingCloud::motion) with this model:
     -# nSubCycles(), which motion calls before any tracking, records every
-       parcel's start state (position, velocity, angular velocity) under its
-       identity (origProc, origId), zeroes f and torque so that the leapfrog
+       parcel's start state (position, velocity, angular velocity, and the
+       contact force and torque of the last sub-step, which the first
+       half-step uses as the stock leapfrog does) under its identity
+       (origProc, origId), zeroes f and torque so that the leapfrog
        half-steps of CollidingParcel::move do nothing, and returns 1: the
        stock sub-cycling is not used;
     -# the parcels are tracked once through the mesh with their start
