@@ -14,7 +14,8 @@ unit,runtime_s; rows with an empty target are reported figures):
      container) and the bulk Voronoi solid fraction against 0.6; Voronoi
      cells tile the hull;
   3. hollow shells of known radii: core and outer radius within one particle
-     diameter; a full ball has no core;
+     diameter; a porous core (0.3) in a dense shell (0.55) of known radius:
+     the core radius within one diameter; a full ball has no core;
   4. run times of granulePack and granuleAnalysis for ~5,000 and ~100,000
      particles;
   5. a cloud written by icoUncoupledKinematicParcelFoam (manualInjection of a
@@ -27,6 +28,7 @@ import argparse
 import csv
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -110,6 +112,35 @@ def analyse(case, name, shift=0.5, plot=False, extra=()):
         summ = next(csv.DictReader(f))
     return {k: (float(v) if k not in ("time", "shiftMethod", "wall") else v)
             for k, v in summ.items()}, sec, out
+
+
+def read_list(path):
+    """Entries of an ASCII OpenFOAM list file: 'N(...)' or uniform 'N{v}'."""
+    text = open(path).read()
+    text = text[text.index("}", text.index("FoamFile")) + 1:]
+    text = re.sub(r"//.*", "", text)
+    m = re.search(r"(\d+)\s*\{([^}]*)\}", text)
+    if m and "(" not in text[:m.start()]:
+        return [m.group(2).strip()] * int(m.group(1))
+    body = text[text.index("(") + 1:text.rindex(")")]
+    if "(" in body:
+        return ["(" + v + ")" for v in re.findall(r"\(([^()]*)\)", body)]
+    return body.split()
+
+
+def combine(case, parts, name):
+    """One granulePack-style pair of files from several."""
+    pts, ds = [], []
+    for p in parts:
+        pts += read_list(os.path.join(case, "constant", p))
+        ds += read_list(os.path.join(case, "constant", p + "Diameters"))
+    hdr = "FoamFile { version 2.0; format ascii; class %s; object %s; }\n"
+    with open(os.path.join(case, "constant", name), "w") as f:
+        f.write(hdr % ("vectorField", name))
+        f.write("%d\n(\n%s\n)\n" % (len(pts), "\n".join(pts)))
+    with open(os.path.join(case, "constant", name + "Diameters"), "w") as f:
+        f.write(hdr % ("scalarField", name + "Diameters"))
+        f.write("%d\n(\n%s\n)\n" % (len(ds), "\n".join(ds)))
 
 
 def particles(out):
@@ -242,6 +273,16 @@ def hollow_shells(work, quick):
         shutil.copy(os.path.join(out, "profile.png"),
                     os.path.join(HERE, name + "_profile.png"))
         pictures(case, name)
+    # A porous core (0.3, r < 150 um) inside a dense shell (0.55, 150-250 um)
+    pack(case, "shellPart", 250e-6, fraction=0.55, inner=150e-6, seed=4)
+    pack(case, "corePart", 150e-6, fraction=0.3, seed=5)
+    combine(case, ["shellPart", "corePart"], "porousCore")
+    summ, ta, out = analyse(case, "porousCore", plot=True)
+    check("porousCore_core", abs(summ["coreRadius"] - 150e-6) / D, "<", 1.0,
+          "d", "%.2f" % ta, "(|core - 150 um|/d, core %.1f um)"
+          % (summ["coreRadius"] * 1e6))
+    shutil.copy(os.path.join(out, "profile.png"),
+                os.path.join(HERE, "porousCore_profile.png"))
     pack(case, "denseBall", 200e-6, fraction=0.55, seed=3)
     summ, ta, out = analyse(case, "denseBall", plot=True)
     check("denseBall_noCore", summ["coreRadius"] / D, "<", 1.0, "d",
