@@ -613,10 +613,30 @@ Foam::label Foam::GranularCollision<CloudType>::nSubCycles() const
     start_.clear();
     start_.reserve(cloud.size());
 
+    // The carrier at each parcel (the ParticleForces' caches are valid:
+    // KinematicCloud::preEvolve has run)
+    typename parcelType::trackingData td(cloud);
+    const scalar deltaT = cloud.db().time().deltaTValue();
+
     for (parcelType& p : cloud)
     {
+        p.setCellValues(cloud, td);
+        const scalar m = p.mass();
+        const scalar Re = p.Re(td);
+        const forceSuSp Fcp =
+            cloud.forces().calcCoupled(p, td, deltaT, m, Re, td.muc());
+        const forceSuSp Fncp =
+            cloud.forces().calcNonCoupled(p, td, deltaT, m, Re, td.muc());
+
+        // As KinematicParcel::calcVelocity: the non-coupled Sp is ignored
+        const vector FcExp(Fcp.Su() + Fcp.Sp()*td.Uc());
+
         start_[key(p.origProc(), p.origId())] =
-            startState{p.position(), p.U(), p.omega(), p.f(), p.torque()};
+            startState
+            {
+                p.position(), p.U(), p.omega(), p.f(), p.torque(),
+                FcExp + Fncp.Su(), FcExp, Fcp.Sp()
+            };
 
         // The leapfrog half-steps of CollidingParcel::move must not act:
         // the DEM integrates the contact forces itself
@@ -637,6 +657,7 @@ void Foam::GranularCollision<CloudType>::collide()
     const scalar deltaT = cloud.db().time().deltaTValue();
     const label n = cloud.size();
     const label nW = wallPoint_.size();
+    const bool coupled = cloud.solution().coupled();
 
     // 1. Gather, restarting each particle from its start state
 
@@ -650,6 +671,10 @@ void Foam::GranularCollision<CloudType>::collide()
     invM_.setSize(n);
     invI_.setSize(n);
     alpha_.setSize(n);
+    spInvM_.setSize(n);
+    FcExp_.setSize(n);
+    J_.setSize(n);
+    J_ = Zero;
     wallXi_.setSize(n*nW);
     wallXi_ = Zero;
 
@@ -674,10 +699,10 @@ void Foam::GranularCollision<CloudType>::collide()
                 v_[i] = it->second.U;
                 w_[i] = it->second.omega;
 
-                // The ParticleForces' impulse of the one tracking step
-                // (the same the fluid received through UTrans), as a force
-                // held over the step
-                Ffluid_[i] = m*(p.U() - it->second.U)/deltaT;
+                // The fluid force at the start, linearised in v
+                Ffluid_[i] = it->second.Fexp;
+                FcExp_[i] = it->second.FcExp;
+                spInvM_[i] = it->second.Sp/m;
 
                 F_[i] = Ffluid_[i] + it->second.f;
                 T_[i] = it->second.torque;
@@ -689,6 +714,8 @@ void Foam::GranularCollision<CloudType>::collide()
                 v_[i] = p.U();
                 w_[i] = p.omega();
                 Ffluid_[i] = Zero;
+                FcExp_[i] = Zero;
+                spInvM_[i] = 0;
                 F_[i] = p.f();
                 T_[i] = p.torque();
                 ++nNew;
@@ -832,12 +859,22 @@ void Foam::GranularCollision<CloudType>::collide()
         hMin = min(hMin, h);
         hMax = max(hMax, h);
 
+        // Half-steps with the drag -Sp v implicit (exactly the explicit
+        // Verlet step when Sp = 0)
         bool rebuild = false;
         for (label i = 0; i < n; ++i)
         {
-            v_[i] += (0.5*h*invM_[i])*F_[i];
+            v_[i] =
+                (v_[i] + (0.5*h*invM_[i])*F_[i])
+               /(1 + 0.5*h*spInvM_[i]);
             w_[i] += (0.5*h*invI_[i])*T_[i];
             x_[i] += h*v_[i];
+
+            if (coupled)
+            {
+                // Coupled impulse at the mid-step velocity
+                J_[i] += h*(FcExp_[i] - (spInvM_[i]/invM_[i])*v_[i]);
+            }
             F_[i] = Ffluid_[i];
             T_[i] = Zero;
 
@@ -856,7 +893,9 @@ void Foam::GranularCollision<CloudType>::collide()
 
         for (label i = 0; i < n; ++i)
         {
-            v_[i] += (0.5*h*invM_[i])*F_[i];
+            v_[i] =
+                (v_[i] + (0.5*h*invM_[i])*F_[i])
+               /(1 + 0.5*h*spInvM_[i]);
             w_[i] += (0.5*h*invI_[i])*T_[i];
         }
     }
@@ -881,6 +920,8 @@ void Foam::GranularCollision<CloudType>::collide()
         }
 
         const scalar m = 1/invM_[i];
+
+        // f: the contact part of the last force (without the fluid's)
         const vector Fc(F_[i] - Ffluid_[i]);
 
         // CollidingParcel::move adds half a fluid step of f/m and torque
@@ -935,6 +976,19 @@ void Foam::GranularCollision<CloudType>::collide()
                     r_[i]
                 ).collisionData() = wallXi_[i*nW + wi];
             }
+        }
+    }
+
+    if (coupled)
+    {
+        // The tracking step filled UTrans (reset at the start of
+        // KinematicCloud::evolveCloud) along the tracked path: replace it
+        // with the impulse along the DEM path
+        cloud.UTrans().field() = Zero;
+        for (label i = 0; i < n; ++i)
+        {
+            const parcelType& p = *parcels[i];
+            cloud.UTrans()[p.cell()] -= p.nParticle()*J_[i];
         }
     }
 

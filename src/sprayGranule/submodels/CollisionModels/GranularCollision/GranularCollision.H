@@ -23,17 +23,23 @@ Description
        (origProc, origId), zeroes f and torque so that the leapfrog
        half-steps of CollidingParcel::move do nothing, and returns 1: the
        stock sub-cycling is not used;
+       nSubCycles() also evaluates the ParticleForces (gravity, drag,
+       capillary, ...) once per parcel at its start position, linearised as
+       KinematicParcel does, F(v) = Su + Sp (Uc - v);
     -# the parcels are tracked once through the mesh with their start
-       velocity; KinematicParcel::calc applies the ParticleForces (gravity,
-       drag, capillary, ...) to U and deposits the matching momentum in
-       UTrans, so the fluid coupling is the stock one;
-    -# collide() gathers the parcels into arrays, takes the fluid force of
-       each as F_fluid = m (U_tracked - U_start)/dt (exactly the impulse the
-       coupling gave the fluid, held constant over the step), restarts each
-       particle from its start state and runs all the DEM sub-steps on the
-       arrays (velocity Verlet, the contact forces of the law plus
-       F_fluid), with a Verlet neighbour list built on a cell list and
-       rebuilt only when a particle moved more than half the skin;
+       velocity (KinematicParcel::move, which also applies the forces and
+       fills UTrans: both are overwritten below);
+    -# collide() gathers the parcels into arrays, restarts each particle
+       from its start state and runs all the DEM sub-steps on the arrays:
+       velocity Verlet with the contact forces of the law plus the fluid
+       force Su + Sp (Uc - v), its explicit part frozen at the start of
+       the fluid step and its implicit part (Stokes drag) integrated
+       implicitly in each half-step, so a drag relaxation time far below
+       the sub-step stays stable; a Verlet neighbour list built on a cell
+       list is rebuilt only when a particle moved more than half the skin;
+       with a coupled cloud, UTrans is replaced by minus the coupled
+       impulse each particle received along its DEM path, so the carrier
+       gets exactly the momentum the particles lost;
     -# every parcel is then moved by the small difference between the DEM
        end position and its tracked position (particle::track with zero
        step fraction: the same cell or a neighbour), gets the DEM velocity
@@ -175,6 +181,18 @@ class GranularCollision
             //  the first half-step uses (as the stock leapfrog does)
             vector f;
             vector torque;
+
+            //- The ParticleForces at the start, linearised as
+            //  F(v) = Fexp - Sp v (KinematicParcel's Su + Sp (Uc - v)):
+            //  all explicit parts, Sp Uc included [N]
+            vector Fexp;
+
+            //- The coupled explicit part (for the carrier's UTrans) [N]
+            vector FcExp;
+
+            //- The implicit coefficient Sp (coupled forces only, as in
+            //  KinematicParcel::calcVelocity) [kg/s]
+            scalar Sp;
         };
 
 
@@ -225,6 +243,14 @@ class GranularCollision
             DynamicList<scalar> invM_;
             DynamicList<scalar> invI_;
             DynamicList<scalar> alpha_;
+
+            //- Implicit fluid coefficient Sp/m [1/s]
+            DynamicList<scalar> spInvM_;
+
+            //- Coupled explicit fluid force and the coupled impulse the
+            //  particle received over the fluid step [N, kg m/s]
+            DynamicList<vector> FcExp_;
+            DynamicList<vector> J_;
 
             //- Positions at the last list build
             DynamicList<vector> xBuild_;
