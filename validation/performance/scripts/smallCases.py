@@ -19,6 +19,7 @@ Prints one PASS/FAIL line per check; exits non-zero on a failure.
 import argparse
 import os
 import random
+import resource
 import re
 import shutil
 import subprocess
@@ -51,6 +52,10 @@ TOL_BED = {"KE": 0.15, "contacts": 0.25, "position": 0.05}
 # Sensitivity: a change of the stock path's damping by this fraction must
 # make the KE check fail (the checks can fail)
 PERTURB_GAMMA = 0.01
+
+# singleGranule: frozen explicit fluid forces over a fluid step against the
+# stock path's per-sub-cycle forces (measured 3.8e-2)
+TOL_GRANULE = 0.1
 
 # Restart: the written fields carry 8 digits
 TOL_RESTART = 1e-5
@@ -209,10 +214,71 @@ def restart_check(out):
     return 0 if ok else 1
 
 
+def granule_check(out):
+    """tutorials/singleGranule (4687 particles in the drying drop, capillary
+    force and Stokes drag, sprayGranuleFoam) for its first 1e-4 s with the
+    stock path and with the engine. The engine freezes the explicit fluid
+    forces over a fluid step and integrates the drag implicitly, the stock
+    path re-evaluates both every sub-cycle: the KE histories agree within
+    TOL_GRANULE of the largest KE."""
+    tut = os.path.join(HERE, "..", "..", "..", "tutorials", "singleGranule")
+    res = {}
+    for path in ("stock", "engine"):
+        d = os.path.join(out, "singleGranule_" + path)
+        if os.path.exists(d):
+            shutil.rmtree(d)
+        shutil.copytree(tut, d, ignore=shutil.ignore_patterns(
+            "[1-9]*", "0", "processor*", "log.*", "postProcessing"))
+        shutil.copytree(os.path.join(d, "0.orig"), os.path.join(d, "0"))
+        cd = os.path.join(d, "system", "controlDict")
+        s = re.sub(r"\nendTime\s+[^;]+;", "\nendTime         1e-4;",
+                   open(cd).read())
+        s = re.sub(r"\nwriteInterval\s+[^;]+;", "\nwriteInterval   1;", s)
+        open(cd, "w").write(s)
+        if path == "engine":
+            kcp = os.path.join(d, "constant", "kinematicCloudProperties")
+            s = open(kcp).read()
+            law = re.search(r"granularContactCoeffs\s*\{([^}]*)\}", s)
+            s = s.replace("    collisionModel pairCollision;",
+                          "    collisionModel granularCollision;\n\n"
+                          "    granularCollisionCoeffs\n    {%s"
+                          "    walls none;\n    }\n" % law.group(1))
+            open(kcp, "w").write(s)
+        for cmd in (["blockMesh"], ["setAlphaField"],
+                    ["granulePack", "-radius", "250e-6", "-centre",
+                     "(5e-4 5e-4 5e-4)", "-diameter", "20e-6", "-fraction",
+                     "0.3", "-seed", "1"]):
+            with open(os.path.join(d, "log." + cmd[0]), "w") as log:
+                subprocess.run(cmd + ["-case", d], stdout=log,
+                               stderr=subprocess.STDOUT)
+        ru0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+        with open(os.path.join(d, "log.run"), "w") as log:
+            rc = subprocess.run(["sprayGranuleFoam", "-case", d], stdout=log,
+                                stderr=subprocess.STDOUT).returncode
+        ru1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+        ke = [float(l.split()[-1]) for l in open(os.path.join(d, "log.run"))
+              if "Linear kinetic energy" in l]
+        res[path] = (rc, ke, ru1.ru_utime - ru0.ru_utime)
+    (rcS, s, cS), (rcE, e, cE) = res["stock"], res["engine"]
+    if rcS or rcE or not s or len(s) != len(e):
+        print("FAIL singleGranule run: stock rc %d (%d steps), engine rc %d "
+              "(%d steps)" % (rcS, len(s), rcE, len(e)))
+        return 1
+    dKE = max(abs(a - b) for a, b in zip(e, s))/max(s)
+    ok = dKE <= TOL_GRANULE
+    print("%s singleGranule first 1e-4 s (%d fluid steps): KE history "
+          "engine vs stock within %.3g of max KE (tolerance %g); CPU of the "
+          "whole solver %.1f s vs %.1f s" % ("PASS" if ok else "FAIL",
+                                             len(s), dKE, TOL_GRANULE, cE, cS))
+    return 0 if ok else 1
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--out", default=os.path.join(HERE, "..", "run"))
     ap.add_argument("--cases", default="headOn,cluster,bed")
+    ap.add_argument("--granule", type=int, default=1,
+                    help="also compare on tutorials/singleGranule (1/0)")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
 
@@ -270,6 +336,8 @@ def main():
               "%.2f s" % (name, len(e), wE, wS))
     if "cluster" in args.cases.split(","):
         fails += restart_check(args.out)
+    if args.granule:
+        fails += granule_check(args.out)
 
     # The checks can fail: the cluster with a perturbed stock damping
     rcE, e, _ = run("cluster", "engine", args.out)
