@@ -265,7 +265,8 @@ void Foam::GranularCollision<CloudType>::buildList()
 template<class CloudType>
 Foam::label Foam::GranularCollision<CloudType>::evaluateForces
 (
-    const scalar dt
+    const scalar dt,
+    const bool note
 )
 {
     const label n = x_.size();
@@ -332,6 +333,11 @@ Foam::label Foam::GranularCollision<CloudType>::evaluateForces
             {
                 ++nContacts;
                 vn2Max = max(vn2Max, sqr(g.vRel & g.n));
+
+                if (note)
+                {
+                    coeffs_.noteContact(g, 1/(invM_[i] + invM_[j]));
+                }
             }
 
             const vector Fij(cf.total());
@@ -387,6 +393,11 @@ Foam::label Foam::GranularCollision<CloudType>::evaluateForces
             F_[i] += cf.total();
             T_[i] += (-r_[i]*g.n) ^ cf.Ft;
             vn2Max = max(vn2Max, sqr(g.vRel & g.n));
+
+            if (note)
+            {
+                wc.noteContact(g, 1/invM_[i]);
+            }
         }
     }
 
@@ -397,34 +408,39 @@ Foam::label Foam::GranularCollision<CloudType>::evaluateForces
 
 
 template<class CloudType>
+void Foam::GranularCollision<CloudType>::noteInitialOverlaps() const
+{
+    // As granularContact on its first step: a packing that starts
+    // compressed has stored energy but no speed yet
+    for (label i = 0; i + 1 < first_.size(); ++i)
+    {
+        for (label k = first_[i]; k < first_[i+1]; ++k)
+        {
+            const label j = nbr_[k];
+            const contactLaws::contactGeometry g =
+                contactLaws::makeContactGeometry
+                (
+                    x_[i], x_[j], r_[i], r_[j], Zero, Zero, Zero, Zero
+                );
+            if (g.h > 0)
+            {
+                coeffs_.noteContact(g, 1/(invM_[i] + invM_[j]));
+            }
+        }
+    }
+}
+
+
+template<class CloudType>
 Foam::label Foam::GranularCollision<CloudType>::nSubSteps
 (
     const scalar deltaT
 ) const
 {
-    const cloudExtremes ext(this->owner());
-
-    if (!ext.any)
-    {
-        return 1;
-    }
-
-    const scalar time = this->owner().db().time().value();
-
-    // The same choice as granularContact (smallest pair, m* = m/2,
-    // rBar = r/2, twice the largest surface speed), so both paths use the
+    // The same choice as granularContact and granularWall (smallest pair,
+    // largest surface speed, stored elastic energy), so both paths use the
     // same collision step
-    label n = coeffs_.nSubCycles
-    (
-        typeName,
-        time,
-        deltaT,
-        0.5*ext.mMin,
-        0.5*ext.rMin,
-        2*ext.vMax,
-        ext.rMin,
-        ext.rhoMax
-    );
+    label n = coeffs_.nSubCycles(typeName, this->owner(), false);
 
     if (wallCoeffsPtr_.valid() && wallPoint_.size())
     {
@@ -433,14 +449,7 @@ Foam::label Foam::GranularCollision<CloudType>::nSubSteps
             n,
             wallCoeffsPtr_->nSubCycles
             (
-                typeName + "(walls)",
-                time,
-                deltaT,
-                ext.mMin,
-                ext.rMin,
-                ext.vMax,
-                ext.rMin,
-                ext.rhoMax
+                typeName + "(walls)", this->owner(), true
             )
         );
     }
@@ -536,6 +545,7 @@ Foam::GranularCollision<CloudType>::GranularCollision
         )
     ),
     vnMax_(0),
+    started_(false),
     nBuilds_(0),
     nSubSteps_(0),
     nParticleSteps_(0),
@@ -575,6 +585,7 @@ Foam::GranularCollision<CloudType>::GranularCollision
     adaptive_(cm.adaptive_),
     rayleighFraction_(cm.rayleighFraction_),
     vnMax_(cm.vnMax_),
+    started_(cm.started_),
     wallPoint_(cm.wallPoint_),
     wallNormal_(cm.wallNormal_),
     nBuilds_(0),
@@ -793,6 +804,15 @@ void Foam::GranularCollision<CloudType>::collide()
     // Fixed: the stock path's count for the whole fluid step. Adaptive:
     // chosen before every sub-step (adaptiveStep), from the extremes of
     // the cloud for the smallest pair and the Rayleigh time
+    // The list first: the first step's sub-cycle choice sees the
+    // initial overlaps
+    buildList();
+    if (!started_)
+    {
+        noteInitialOverlaps();
+        started_ = true;
+    }
+
     const label nFixed = adaptive_ ? 0 : nSubSteps(deltaT);
     scalar mStar = 0, rBar = 0, tRayleigh = 0;
     if (adaptive_)
@@ -812,7 +832,6 @@ void Foam::GranularCollision<CloudType>::collide()
     // The first half-step uses the contact forces of the last sub-step
     // before (kept in f and torque), as the stock leapfrog does: no extra
     // evaluation, and the same force on a restart
-    buildList();
 
     if (adaptive_)
     {
@@ -889,7 +908,8 @@ void Foam::GranularCollision<CloudType>::collide()
             buildList();
         }
 
-        nContacts = evaluateForces(h);
+        // The stored energy at the end of the step for the next choice
+        nContacts = evaluateForces(h, last && !adaptive_);
 
         for (label i = 0; i < n; ++i)
         {

@@ -69,9 +69,13 @@ Description
 
     The sub-step count is the same as granularContact's (the Hertz contact
     time of the smallest pair at the largest relative surface speed, with
-    the cohesive-well speed as a floor; see granularContactCoeffs), so the
-    engine and the stock path use the same collision step, bounded by
-    minSubSteps and maxSubSteps.
+    the cohesive-well speed and the stored-elastic-energy speed of the
+    contacts as floors; see granularContactCoeffs), so the engine and the
+    stock path use the same collision step, bounded by minSubSteps and
+    maxSubSteps. The engine notes the stored energy of the contacts of the
+    last sub-step of each fluid step (and the initial overlaps), the stock
+    path of all its sub-cycles: the counts can differ when the largest
+    overlap of a step is not at its end.
 
     With adaptiveSubSteps yes, the step is instead chosen before every
     sub-step from the arrays: the Hertz contact time (hertzNormal.H) of
@@ -222,6 +226,9 @@ class GranularCollision
         //  touching pairs at the last evaluation [m/s]
         scalar vnMax_;
 
+        //- True once the first fluid step has been done
+        bool started_;
+
         //- Wall planes: a point and the unit normal into the domain
         DynamicList<point> wallPoint_;
         DynamicList<vector> wallNormal_;
@@ -322,7 +329,12 @@ class GranularCollision
         //- Add the contact forces and torques at the current state to F_
         //  and T_ (which the caller sets to the fluid force and zero); the
         //  history advances by dt
-        label evaluateForces(const scalar dt);
+        //  With note, every contact's stored elastic energy is passed to
+        //  the coefficients' sub-cycle choice (noteContact)
+        label evaluateForces(const scalar dt, const bool note);
+
+        //- Pass the list's initial overlaps to the sub-cycle choice
+        void noteInitialOverlaps() const;
 
         //- Sub-steps for the fluid step deltaT
         label nSubSteps(const scalar deltaT) const;
