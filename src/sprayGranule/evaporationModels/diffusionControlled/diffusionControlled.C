@@ -60,7 +60,8 @@ Foam::evaporationModels::diffusionControlled::diffusionControlled
     rate_(alpha1.size(), Zero),
     totalRate_(0),
     maxInterfaceSpeed_(0),
-    minCellSize_(gMin(cbrt(alpha1.mesh().V().field())))
+    minCellSize_(gMin(cbrt(alpha1.mesh().V().field()))),
+    nBandCells_(1)
 {
     if (!dict.isDict(typeName + "Coeffs"))
     {
@@ -188,14 +189,38 @@ void Foam::evaporationModels::diffusionControlled::correct()
 
     // Restrict to interface cells, keeping the total of eq. 5
     scalarField bandRate(rateEq5);
+    nBandCells_ = 0;
     forAll(bandRate, celli)
     {
         if (alpha[celli] <= interfaceBand_ || alpha[celli] >= 1 - interfaceBand_)
         {
             bandRate[celli] = 0;
         }
+        else
+        {
+            ++nBandCells_;
+        }
     }
-    const scalar bandTotal = gSum(bandRate*V);
+    reduce(nBandCells_, sumOp<label>());
+    scalar bandTotal = gSum(bandRate*V);
+
+    // A pocket of full cells with no partly filled cell around it (seen
+    // late in drying, inside the packing) has no band cell but does have
+    // |grad(alpha)|: take the liquid from the cells that hold it
+    if (!(bandTotal > SMALL*mag(totalRate_)) && totalRate_ > 0)
+    {
+        nBandCells_ = 0;
+        forAll(bandRate, celli)
+        {
+            if (alpha[celli] > interfaceBand_ && rateEq5[celli] > 0)
+            {
+                bandRate[celli] = rateEq5[celli];
+                ++nBandCells_;
+            }
+        }
+        reduce(nBandCells_, sumOp<label>());
+        bandTotal = gSum(bandRate*V);
+    }
 
     if (bandTotal > SMALL*mag(totalRate_) && bandTotal > VSMALL)
     {

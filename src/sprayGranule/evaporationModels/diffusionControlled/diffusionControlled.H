@@ -28,7 +28,9 @@ Description
       interface cells (interfaceBand < alpha < 1 - interfaceBand), in
       proportion to the local rate density, and limited so that a (sub-)step
       takes at most maxCellFraction of a cell's liquid; what a full cell
-      could not give is handed to the others. So the source is applied only
+      could not give is handed to the others. A pocket of full cells with
+      no partly filled cell around it (late in drying, inside the packing)
+      gives up its liquid from the cells that hold it. So the source is applied only
       at the interface, alpha stays bounded, and the drop loses liquid at the
       rate eq. 5 states.
 
@@ -116,6 +118,9 @@ class diffusionControlled
         //- Smallest cell size (cube root of the volume) [m]
         scalar minCellSize_;
 
+        //- Number of interface-band cells at the last correct() (global)
+        label nBandCells_;
+
 
 protected:
 
@@ -153,6 +158,11 @@ public:
         virtual void correct();
 
         virtual scalar maxDeltaT(const scalar maxCo) const;
+
+        virtual bool interfaceLeft() const
+        {
+            return nBandCells_ > 0;
+        }
 
         //- Total volume rate of eq. 5 at the last correct() [m^3/s]
         scalar totalRate() const

@@ -154,6 +154,14 @@ public:
             return GREAT;
         }
 
+        //- False once no cell is left in which the source can act (the
+        //  liquid left is a haze below the interface band, which eq. 5,
+        //  proportional to |grad(alpha)|, no longer evaporates)
+        virtual bool interfaceLeft() const
+        {
+            return true;
+        }
+
         //- Liquid volume in the domain [m^3]
         scalar liquidVolume() const;
 
