@@ -1,7 +1,8 @@
 // Surface tension (CSF). transportProperties' optional 'curvatureSmoothing N'
 // takes the curvature from alpha smoothed N times (interfaceCurvature.H):
 // interFoam's own curvature (N = 0) is ~20 % low on a sharp interface at
-// every resolution, and so is its Laplace jump. Needs a constant sigma.
+// every resolution, and so is its Laplace jump. Needs a constant sigma
+// (sigmaConst, createTimeStepLimits.H).
 const label curvatureSmoothing
 (
     mixture.getOrDefault<label>("curvatureSmoothing", 0)
@@ -20,12 +21,6 @@ if (curvatureSmoothing > 0 && mixture.isDict("sigma"))
         << "Entry 'curvatureSmoothing' needs a constant 'sigma' in "
         << mixture.name() << exit(FatalIOError);
 }
-const dimensionedScalar sigmaConst
-(
-    curvatureSmoothing > 0
-  ? dimensionedScalar("sigma", dimensionSet(1, 0, -2, 0, 0), mixture)
-  : dimensionedScalar("sigma", dimensionSet(1, 0, -2, 0, 0), Zero)
-);
 Info<< "Surface tension curvature: "
     << (curvatureSmoothing > 0 ? "alpha smoothed " : "interfaceProperties (")
     << (curvatureSmoothing > 0 ? Foam::name(curvatureSmoothing) + " times" : "interFoam's)")
