@@ -1,0 +1,384 @@
+#!/usr/bin/env python3
+"""Tables, figures and PASS/FAIL targets of the paper's studies (sections
+3.1, 3.2 and fig. 10 of Breinlinger et al. 2015) from the granules that
+runGranule has run.
+
+    python3 paperStudies.py WORK [--quick]
+
+WORK holds one folder per granule (params, runtime, log.sprayGranuleFoam,
+postProcessing/granuleAnalysis/<t>/summary.csv, postProcessing/.../
+packingDensity.dat). Writes granules.csv (one row per granule), results.csv
+(quantity,value,target,unit,runtime_s), fig5_packingVsRatio.png,
+fig6_shellCoreVsRatio.png, fig7_packingVsSigma.png, fig8_shellCoreVsSigma.png,
+fig10_packingVsForceRatio.png, packingHistory.png, runtime.png in the
+current folder and prints one PASS/FAIL line per target; exits 1 on a miss.
+
+--quick (Alltest): the machinery only -- every granule dried, sane values,
+the table and the figures written; the sign of the trend with
+omega_i/omega_o is an INFO line (not robust on tiny granules, README).
+"""
+import glob
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../bin"))
+import sgLog  # noqa: E402
+
+SIGMA0 = 7.07e-3
+# Targets (README, "Targets"): the paper's qualitative findings
+R2_MIN = 0.7
+WO2 = 150e3      # omega_o of section 3.2
+
+
+def read_params(c):
+    p = {}
+    for line in open(os.path.join(c, "params")):
+        k, v = line.split(None, 1)
+        v = v.strip()
+        try:
+            p[k] = float(v)
+        except ValueError:
+            p[k] = v
+    return p
+
+
+def latest_summary(c):
+    files = glob.glob(os.path.join(c, "postProcessing", "granuleAnalysis", "*", "summary.csv"))
+    if not files:
+        return None
+    f = max(files, key=lambda f: float(os.path.basename(os.path.dirname(f))))
+    lines = open(f).read().split("\n")
+    keys, vals = lines[0].split(","), lines[1].split(",")
+    s = {}
+    for k, v in zip(keys, vals):
+        try:
+            s[k] = float(v)
+        except ValueError:
+            s[k] = v
+    return s
+
+
+def packing_history(c):
+    files = glob.glob(os.path.join(c, "postProcessing", "**", "packingDensity.dat"), recursive=True)
+    rows = []
+    if files:
+        for line in open(files[0]):
+            if line.startswith("#") or not line.strip():
+                continue
+            v = line.split()
+            rows.append((float(v[0]), float(v[2]), float(v[3])))
+    return rows
+
+
+def granule(c):
+    p = read_params(c)
+    g = dict(p)
+    g["dir"] = c
+    g["runtime"] = float(open(os.path.join(c, "runtime")).read())
+    g["exit"] = int(open(os.path.join(c, "done")).read())
+    rows = sgLog.read(os.path.join(c, "log.sprayGranuleFoam"))
+    g["cpu"] = max((r["cpu"] for r in rows if "cpu" in r), default=float("nan"))
+    g["tEnd"] = rows[-1]["t"] if rows else float("nan")
+    g["liquidLeft"] = rows[-1]["V"] / sgLog.initial_volume(rows) if rows else float("nan")
+    n = [r["nParcels"] for r in rows if "nParcels" in r]
+    g["nParticles"] = n[-1] if n else 0
+    g["nLost"] = (max(n) - min(n)) if n else 0
+    s = latest_summary(c)
+    nan = float("nan")
+    g["packing"] = s["packingDensity"] if s else nan
+    g["outerRadius"] = s["outerRadius"] if s else nan
+    g["coreRadius"] = s["coreRadius"] if s else nan
+    g["shellThickness"] = s["shellThickness"] if s else nan
+    # l of eq. 19: the granule's diameter, here that of the sphere with the
+    # hull's volume (the outer radius is set by the one outermost particle)
+    g["l"] = (6 * s["hullVolume"] / math.pi) ** (1 / 3) if s else nan
+    g["x"] = g["omegaI"] * g["l"] / g["sigma"]
+    h = packing_history(c)
+    if h:
+        tp, pp, vp = max(h, key=lambda r: r[1])
+        g["packingPeak"], g["tPeak"] = pp, tp
+        g["lPeak"] = (6 * vp / math.pi) ** (1 / 3)
+    else:
+        g["packingPeak"], g["tPeak"], g["lPeak"] = nan, nan, nan
+    g["xPeak"] = g["omegaI"] * g["lPeak"] / g["sigma"]
+    # the last write of the cloud function is before the stop: add the end
+    if s and (not h or h[-1][0] < g["tEnd"]):
+        h.append((g["tEnd"], g["packing"], s["hullVolume"]))
+    g["history"] = h
+    return g
+
+
+def linfit(x, y):
+    """Least squares y = a x + b; returns a, b, R^2."""
+    n = len(x)
+    mx, my = sum(x) / n, sum(y) / n
+    sxx = sum((xi - mx) ** 2 for xi in x)
+    sxy = sum((xi - mx) * (yi - my) for xi, yi in zip(x, y))
+    a = sxy / sxx
+    b = my - a * mx
+    ssr = sum((yi - a * xi - b) ** 2 for xi, yi in zip(x, y))
+    sst = sum((yi - my) ** 2 for yi in y)
+    return a, b, (1 - ssr / sst) if sst > 0 else float("nan")
+
+
+def main():
+    work = sys.argv[1]
+    quick = "--quick" in sys.argv
+    gs = [granule(os.path.dirname(f)) for f in sorted(glob.glob(os.path.join(work, "*", "done")))]
+    gs.sort(key=lambda g: (g["omegaO"], g["sigmaFactor"], g["ratio"], g["seed"]))
+    main_gs = [g for g in gs if g["seed"] == 1]
+    if not gs:
+        print("FAIL paperStudies: no granule in %s" % work)
+        return 1
+
+    # --- per-granule table
+    cols = ["name", "size", "omegaO", "ratio", "omegaI", "sigma", "sigmaFactor", "seed",
+            "packing", "packingPeak", "tPeak", "outerRadius", "coreRadius", "shellThickness",
+            "l", "x", "lPeak", "xPeak", "nParticles", "nLost", "liquidLeft", "tEnd", "runtime", "cpu", "exit"]
+    with open("granules.csv", "w") as f:
+        f.write(",".join(cols) + "\n")
+        for g in gs:
+            f.write(",".join(("%.6g" % g[k]) if isinstance(g[k], float) else str(g[k]) for k in cols) + "\n")
+
+    rows, status = [], 0   # (quantity, value, target, op, unit, runtime)
+
+    def target(q, v, t, op, unit, rt, info=False):
+        """A PASS/FAIL line and a row with its target; info: an INFO line
+        and a row without a target (a check that is not robust here)"""
+        nonlocal status
+        rows.append((q, v, "" if info else t, unit, rt))
+        ok = (not math.isnan(v)) and (v < t if op == "<" else v > t)
+        verdict = ("PASS" if ok else "FAIL") if not info else "INFO"
+        print("%s %s: %.4g %s (target %s %g)" % (verdict, q, v, unit, op, t))
+        status |= (not ok) and not info
+
+    for g in gs:
+        for q, k, u in (("packing", "packing", "-"), ("packingPeak", "packingPeak", "-"),
+                        ("shellThickness", "shellThickness", "m"), ("coreRadius", "coreRadius", "m"),
+                        ("outerRadius", "outerRadius", "m")):
+            rows.append(("%s_%s" % (q, g["name"]), g[k], "", u, g["runtime"]))
+
+    # sanity (both modes): every granule dried and kept its particles; its
+    # packing density is physical (not a granule spread over the box)
+    worst = max(gs, key=lambda g: g["liquidLeft"])
+    target("liquidLeftMax", worst["liquidLeft"], 0.021, "<", "of V0 (%s)" % worst["name"], rt(gs))
+    worst = max(gs, key=lambda g: g["nLost"])
+    target("particlesLostMax", worst["nLost"], 0.5, "<", "parcels (%s)" % worst["name"], rt(gs))
+    worst = max(gs, key=lambda g: g["packing"])
+    target("packingMax", worst["packing"], 0.74, "<", "(%s)" % worst["name"], rt(gs))
+    for g in gs:
+        target("packingAbove0.1_" + g["name"], g["packing"], 0.1, ">", "-", g["runtime"])
+
+    sel = lambda wo, sf: sorted((g for g in main_gs if abs(g["omegaO"] - wo) < 1
+                                 and abs(g["sigmaFactor"] - sf) < 1e-3), key=lambda g: g["ratio"])
+    omegaOs = sorted({g["omegaO"] for g in main_gs})
+    ratios = sorted({g["ratio"] for g in main_gs})
+    sfs = sorted({g["sigmaFactor"] for g in main_gs})
+    rt = lambda gg: sum(g["runtime"] for g in gg)
+
+    def trends(key, info):
+        """The paper's findings on the density 'key' ('packing': the dry
+        granule, targets; 'packingPeak': the densest state while drying,
+        INFO lines and rows without a target)"""
+        sfx = "" if key == "packing" else "_peak"
+        # --- section 3.1: packing falls with omega_i/omega_o for each omega_o
+        for wo in omegaOs:
+            gg = sel(wo, 1.0)
+            if len(gg) >= 2:
+                a, b, r2 = linfit([g["ratio"] for g in gg], [g[key] for g in gg])
+                target("slopePackingVsRatio_wo%g%s" % (wo / 1e3, sfx), a, 0, "<", "per unit ratio", rt(gg),
+                       info=info or quick)
+                rows.append(("slopePackingVsRatio_wo%g_R2%s" % (wo / 1e3, sfx), r2, "", "-", rt(gg)))
+        if quick:
+            return None
+        if len(omegaOs) >= 2:
+            lo, hi = sel(omegaOs[0], 1.0), sel(omegaOs[-1], 1.0)
+            if lo and hi:
+                d = sum(g[key] for g in lo) / len(lo) - sum(g[key] for g in hi) / len(hi)
+                target("packingMean_wo%g_minus_wo%g%s" % (omegaOs[0] / 1e3, omegaOs[-1] / 1e3, sfx), d, 0, ">",
+                       "-", rt(lo + hi), info=info)
+
+        # --- section 3.2: packing rises with sigma for each ratio; the spread
+        spreads = {}
+        for r in ratios:
+            gg = sorted((g for g in main_gs if abs(g["omegaO"] - WO2) < 1 and abs(g["ratio"] - r) < 1e-9),
+                        key=lambda g: g["sigmaFactor"])
+            if len(gg) >= 2:
+                a, b, r2 = linfit([math.log10(g["sigmaFactor"]) for g in gg], [g[key] for g in gg])
+                target("slopePackingVsLog10Sigma_r%g%s" % (r, sfx), a, 0, ">", "per decade", rt(gg), info=info)
+        for sf in sfs:
+            gg = sel(WO2, sf)
+            if len(gg) >= 2:
+                ph = [g[key] for g in gg]
+                spreads[sf] = (max(ph) - min(ph), (max(ph) - min(ph)) / (sum(ph) / len(ph)), rt(gg))
+                rows.append(("spreadAcrossRatios_s%g%s" % (sf, sfx), spreads[sf][0], "", "packing density",
+                             spreads[sf][2]))
+                rows.append(("spreadAcrossRatiosRelative_s%g%s" % (sf, sfx), spreads[sf][1], "", "-",
+                             spreads[sf][2]))
+        if 1.0 in spreads and 10.0 in spreads:
+            target("spread10sigma0_over_spreadSigma0%s" % sfx, spreads[10.0][0] / max(spreads[1.0][0], 1e-12),
+                   1, "<", "-", spreads[10.0][2] + spreads[1.0][2], info=info)
+
+        # --- fig. 10: packing against omega_i l / sigma, f = a log(x) + b;
+        # omega_i = 0 (x = 0) has no logarithm: left out of the fit
+        xk = "x" if key == "packing" else "xPeak"
+        pos = [g for g in main_gs if g[xk] > 0]
+        if len(pos) < 3:
+            return None
+        a, b, r2 = linfit([math.log(g[xk]) for g in pos], [g[key] for g in pos])
+        rows.append(("logFit_a%s" % sfx, a, "", "per e-fold", rt(main_gs)))
+        rows.append(("logFit_b%s" % sfx, b, "", "-", rt(main_gs)))
+        rows.append(("logFit_nPoints%s" % sfx, len(pos), "", "granules with omega_i > 0", rt(main_gs)))
+        target("logFitSlope_a%s" % sfx, a, 0, "<", "per e-fold", rt(main_gs), info=info)
+        target("logFitR2%s" % sfx, r2, R2_MIN, ">", "(paper 0.91)", rt(main_gs), info=info)
+        rows.append(("logFitR2_minus_paper0.91%s" % sfx, r2 - 0.91, "", "-", rt(main_gs)))
+        # sensitivity: l = the initial drop diameter instead of the granule's
+        a2, b2, r22 = linfit([math.log(g["omegaI"] * g["dropDiameter"] / g["sigma"]) for g in pos],
+                             [g[key] for g in pos])
+        rows.append(("logFitR2_lDrop%s" % sfx, r22, "", "-", rt(main_gs)))
+        return (a, b, r2)
+
+    fit = trends("packing", False)
+    fitPeak = trends("packingPeak", True)
+    # run-to-run scatter: a granule packed from another seed against seed 1
+    for g in gs:
+        if g["seed"] == 1:
+            continue
+        for m in main_gs:
+            if m["name"] == g["name"].rsplit("_seed", 1)[0]:
+                for key, sfx in (("packing", ""), ("packingPeak", "_peak")):
+                    rows.append(("seedScatter_%s%s" % (g["name"], sfx), abs(g[key] - m[key]), "",
+                                 "|packing(seed %d) - packing(seed 1)|" % g["seed"], g["runtime"] + m["runtime"]))
+                    print("INFO seedScatter_%s%s: %.4g (seed %d %.4g, seed 1 %.4g)"
+                          % (g["name"], sfx, abs(g[key] - m[key]), g["seed"], g[key], m[key]))
+    rows.append(("totalRuntime", rt(gs), "", "s (wall, sum over granules)", rt(gs)))
+
+    with open("results.csv", "w") as f:
+        f.write("quantity,value,target,unit,runtime_s\n")
+        for q, v, t, u, r in rows:
+            f.write("%s,%.6g,%s,%s,%.1f\n" % (q, v, "" if t == "" else "%.10g" % t, u, r))
+
+    plots(main_gs, omegaOs, ratios, sfs, fit, fitPeak)
+    return status
+
+
+def plots(gs, omegaOs, ratios, sfs, fit, fitPeak):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    styles = ["-o", "--s", ":^", "-.v", "-D"]
+    markers = ["o", "s", "^", "v", "D"]
+    by = lambda wo, sf: sorted((g for g in gs if abs(g["omegaO"] - wo) < 1 and abs(g["sigmaFactor"] - sf) < 1e-3),
+                               key=lambda g: g["ratio"])
+    size = gs[0]["size"]
+
+    # fig. 5
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    for i, wo in enumerate(omegaOs):
+        gg = by(wo, 1.0)
+        if gg:
+            ax.plot([g["ratio"] for g in gg], [g["packing"] for g in gg], styles[i % 5], color="k",
+                    label=r"$\omega_o$ = %g kN/m$^2$" % (wo / 1e3))
+            ax.plot([g["ratio"] for g in gg], [g["packingPeak"] for g in gg], styles[i % 5], color="0.7", lw=0.8)
+    ax.plot([], [], "-", color="0.7", label="peak while drying")
+    ax.set_xlabel(r"$\omega_i/\omega_o$"); ax.set_ylabel("packing density (dry granule)")
+    ax.set_title(r"fig. 5: $\sigma = \sigma_0$ (%s granule)" % size, fontsize=10)
+    ax.legend(fontsize=8); ax.grid(alpha=0.3); fig.tight_layout(); fig.savefig("fig5_packingVsRatio.png", dpi=120)
+    plt.close(fig)
+
+    # figs. 6 and 8: core (green) and dense shell (blue) extents
+    def shell_core(groups, xkey, xlabel, fname, title, logx=False):
+        fig, axs = plt.subplots(1, len(groups), figsize=(3.2 * len(groups), 3.4), sharey=True, squeeze=False)
+        for ax, (label, gg) in zip(axs[0], groups):
+            xs = list(range(len(gg)))
+            core = [1e6 * g["coreRadius"] for g in gg]
+            outer = [1e6 * g["outerRadius"] for g in gg]
+            ax.bar(xs, core, color="tab:green", label="porous core")
+            ax.bar(xs, [o - c for o, c in zip(outer, core)], bottom=core, color="tab:blue", label="dense shell")
+            ax.set_xticks(xs)
+            ax.set_xticklabels(["%g" % g[xkey] for g in gg], fontsize=8)
+            ax.set_title(label, fontsize=9); ax.set_xlabel(xlabel)
+        axs[0][0].set_ylabel(r"radius [$\mu$m]"); axs[0][0].legend(fontsize=7)
+        fig.suptitle(title, fontsize=10); fig.tight_layout(); fig.savefig(fname, dpi=120); plt.close(fig)
+
+    shell_core([(r"$\omega_o$ = %g kN/m$^2$" % (wo / 1e3), by(wo, 1.0)) for wo in omegaOs if by(wo, 1.0)],
+               "ratio", r"$\omega_i/\omega_o$", "fig6_shellCoreVsRatio.png",
+               r"fig. 6: $\sigma = \sigma_0$ (%s granule)" % size)
+    bysig = lambda r: sorted((g for g in gs if abs(g["omegaO"] - 150e3) < 1 and abs(g["ratio"] - r) < 1e-9),
+                             key=lambda g: g["sigmaFactor"])
+    if len(sfs) > 1:
+        shell_core([(r"$\omega_i/\omega_o$ = %g" % r, bysig(r)) for r in ratios if bysig(r)],
+                   "sigmaFactor", r"$\sigma/\sigma_0$", "fig8_shellCoreVsSigma.png",
+                   r"fig. 8: $\omega_o$ = 150 kN/m$^2$ (%s granule)" % size)
+
+        # fig. 7
+        fig, ax = plt.subplots(figsize=(5.5, 4))
+        for i, r in enumerate(ratios):
+            gg = bysig(r)
+            ax.semilogx([g["sigma"] * 1e3 for g in gg], [g["packing"] for g in gg], styles[i % 5], color="k",
+                        label=r"$\omega_i/\omega_o$ = %g" % r)
+            ax.semilogx([g["sigma"] * 1e3 for g in gg], [g["packingPeak"] for g in gg], styles[i % 5],
+                        color="0.7", lw=0.8)
+        ax.plot([], [], "-", color="0.7", label="peak while drying")
+        ax.set_xlabel(r"$\sigma$ [mN/m]"); ax.set_ylabel("packing density (dry granule)")
+        ax.set_title(r"fig. 7: $\omega_o$ = 150 kN/m$^2$ (%s granule)" % size, fontsize=10)
+        ax.legend(fontsize=8); ax.grid(alpha=0.3, which="both"); fig.tight_layout()
+        fig.savefig("fig7_packingVsSigma.png", dpi=120); plt.close(fig)
+
+    # fig. 10: x = 0 (omega_i = 0) cannot go on the log axis: a strip at the left
+    def fig10(fit, key, xk, fname, what):
+        a, b, r2 = fit
+        fig, (ax0, ax) = plt.subplots(1, 2, figsize=(6.5, 4), sharey=True,
+                                      gridspec_kw={"width_ratios": [1, 6], "wspace": 0.05})
+        cmap = plt.get_cmap("viridis")
+        col = lambda wo: cmap((wo - min(omegaOs)) / max(max(omegaOs) - min(omegaOs), 1))
+        pos = [g for g in gs if g[xk] > 0]
+        zero = [g for g in gs if g[xk] <= 0]
+        for wo in omegaOs:
+            p = [g for g in pos if abs(g["omegaO"] - wo) < 1]
+            ax.semilogx([g[xk] for g in p], [g[key] for g in p], "o", color=col(wo),
+                        label=r"$\omega_o$ = %g kN/m$^2$" % (wo / 1e3))
+            z = [g for g in zero if abs(g["omegaO"] - wo) < 1]
+            ax0.plot([0] * len(z), [g[key] for g in z], "o", color=col(wo))
+        xs = sorted(g[xk] for g in pos)
+        xx = [xs[0] * (xs[-1] / xs[0]) ** (k / 50) for k in range(51)]
+        ax.semilogx(xx, [a * math.log(x) + b for x in xx], "k--",
+                    label=r"$f = %.3g\,\ln x + %.3g$, $R^2$ = %.2f" % (a, b, r2))
+        ax0.set_xticks([0]); ax0.set_xticklabels([r"$\omega_i$=0"], fontsize=8); ax0.set_xlim(-1, 1)
+        ax0.set_ylabel("packing density (%s)" % what)
+        ax.set_xlabel(r"$\omega_i\,l/\sigma$ ($l$ = granule diameter)")
+        ax.legend(fontsize=7); ax.grid(alpha=0.3, which="both")
+        ax.set_title("fig. 10 (%s granule; fit on the %d with $\\omega_i > 0$)" % (size, len(pos)), fontsize=9)
+        fig.savefig(fname, dpi=120, bbox_inches="tight"); plt.close(fig)
+
+    if fit:
+        fig10(fit, "packing", "x", "fig10_packingVsForceRatio.png", "dry granule")
+    if fitPeak:
+        fig10(fitPeak, "packingPeak", "xPeak", "fig10peak_packingVsForceRatio.png", "peak while drying")
+
+    # packing density while drying, against t/t_end
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    for g in gs:
+        h = g["history"]
+        if h and abs(g["sigmaFactor"] - 1) < 1e-3:
+            ax.plot([r[0] / g["tEnd"] for r in h], [r[1] for r in h], lw=0.8,
+                    label=r"$\omega_o$ %g, $\omega_i/\omega_o$ %g" % (g["omegaO"] / 1e3, g["ratio"]))
+    ax.set_xlabel("t / t_dry"); ax.set_ylabel("packing density (hull)")
+    ax.set_title(r"while drying, $\sigma = \sigma_0$ (%s granule)" % size, fontsize=10)
+    ax.legend(fontsize=6, ncol=2); ax.grid(alpha=0.3); fig.tight_layout(); fig.savefig("packingHistory.png", dpi=120)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    for i, r in enumerate(ratios):
+        gg = [g for g in gs if abs(g["ratio"] - r) < 1e-9]
+        ax.semilogx([g["sigmaFactor"] for g in gg], [g["runtime"] for g in gg], markers[i % 5],
+                    label=r"$\omega_i/\omega_o$ = %g" % r)
+    ax.set_xlabel(r"$\sigma/\sigma_0$"); ax.set_ylabel("wall-clock run time [s]")
+    ax.set_title("run time per granule (%s, 2 at a time, shared cores)" % size, fontsize=9)
+    ax.legend(fontsize=8); ax.grid(alpha=0.3, which="both"); fig.tight_layout(); fig.savefig("runtime.png", dpi=120)
+    plt.close(fig)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
