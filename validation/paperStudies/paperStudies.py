@@ -143,14 +143,16 @@ def main():
 
     rows, status = [], 0   # (quantity, value, target, op, unit, runtime)
 
-    def target(q, v, t, op, unit, rt, info=False):
+    def target(q, v, t, op, unit, rt, info=False, invalid=""):
         """A PASS/FAIL line and a row with its target; info: an INFO line
-        and a row without a target (a check that is not robust here)"""
+        and a row without a target (a check that is not robust here);
+        invalid: why the value cannot count (then FAIL whatever it is)"""
         nonlocal status
         rows.append((q, v, "" if info else t, unit, rt))
-        ok = (not math.isnan(v)) and (v < t if op == "<" else v > t)
+        ok = (not math.isnan(v)) and (v < t if op == "<" else v > t) and not invalid
         verdict = ("PASS" if ok else "FAIL") if not info else "INFO"
-        print("%s %s: %.4g %s (target %s %g)" % (verdict, q, v, unit, op, t))
+        print("%s %s: %.4g %s (target %s %g)%s" % (verdict, q, v, unit, op, t,
+                                                    ", not valid: " + invalid if invalid else ""))
         status |= (not ok) and not info
 
     for g in gs:
@@ -158,6 +160,8 @@ def main():
                         ("shellThickness", "shellThickness", "m"), ("coreRadius", "coreRadius", "m"),
                         ("outerRadius", "outerRadius", "m")):
             rows.append(("%s_%s" % (q, g["name"]), g[k], "", u, g["runtime"]))
+
+    rt = lambda gg: sum(g["runtime"] for g in gg)
 
     # sanity (both modes): every granule dried and kept its particles; its
     # packing density is physical (not a granule spread over the box)
@@ -175,7 +179,6 @@ def main():
     omegaOs = sorted({g["omegaO"] for g in main_gs})
     ratios = sorted({g["ratio"] for g in main_gs})
     sfs = sorted({g["sigmaFactor"] for g in main_gs})
-    rt = lambda gg: sum(g["runtime"] for g in gg)
 
     def trends(key, info):
         """The paper's findings on the density 'key' ('packing': the dry
@@ -217,8 +220,13 @@ def main():
                 rows.append(("spreadAcrossRatiosRelative_s%g%s" % (sf, sfx), spreads[sf][1], "", "-",
                              spreads[sf][2]))
         if 1.0 in spreads and 10.0 in spreads:
+            # a granule spread over the box has a tiny density whatever its
+            # cohesion: a small spread among such granules is no finding
+            broken = [g["name"] for g in sel(WO2, 1.0) + sel(WO2, 10.0) if g[key] < 0.1]
             target("spread10sigma0_over_spreadSigma0%s" % sfx, spreads[10.0][0] / max(spreads[1.0][0], 1e-12),
-                   1, "<", "-", spreads[10.0][2] + spreads[1.0][2], info=info)
+                   1, "<", "-", spreads[10.0][2] + spreads[1.0][2], info=info,
+                   invalid=("%d of the granules have packing < 0.1 (%s)" % (len(broken), " ".join(broken)))
+                   if broken else "")
 
         # --- fig. 10: packing against omega_i l / sigma, f = a log(x) + b;
         # omega_i = 0 (x = 0) has no logarithm: left out of the fit
@@ -359,10 +367,12 @@ def plots(gs, omegaOs, ratios, sfs, fit, fitPeak):
 
     # packing density while drying, against t/t_end
     fig, ax = plt.subplots(figsize=(5.5, 4))
+    lines = ["-", "--", ":", "-."]
     for g in gs:
         h = g["history"]
         if h and abs(g["sigmaFactor"] - 1) < 1e-3:
-            ax.plot([r[0] / g["tEnd"] for r in h], [r[1] for r in h], lw=0.8,
+            ax.plot([r[0] / g["tEnd"] for r in h], [r[1] for r in h], lw=1,
+                    ls=lines[omegaOs.index(g["omegaO"]) % 4], color="C%d" % ratios.index(g["ratio"]),
                     label=r"$\omega_o$ %g, $\omega_i/\omega_o$ %g" % (g["omegaO"] / 1e3, g["ratio"]))
     ax.set_xlabel("t / t_dry"); ax.set_ylabel("packing density (hull)")
     ax.set_title(r"while drying, $\sigma = \sigma_0$ (%s granule)" % size, fontsize=10)
