@@ -165,6 +165,8 @@ def main():
 
     # sanity (both modes): every granule dried and kept its particles; its
     # packing density is physical (not a granule spread over the box)
+    worst = max(gs, key=lambda g: abs(g["exit"]))
+    target("solverExitCodeMax", abs(worst["exit"]), 0.5, "<", "(%s)" % worst["name"], rt(gs))
     worst = max(gs, key=lambda g: g["liquidLeft"])
     target("liquidLeftMax", worst["liquidLeft"], 0.021, "<", "of V0 (%s)" % worst["name"], rt(gs))
     worst = max(gs, key=lambda g: g["nLost"])
