@@ -307,7 +307,7 @@ def plots(gs, omegaOs, ratios, sfs, fit, fitPeak):
             ax.bar(xs, core, color="tab:green", label="porous core")
             ax.bar(xs, [o - c for o, c in zip(outer, core)], bottom=core, color="tab:blue", label="dense shell")
             ax.set_xticks(xs)
-            ax.set_xticklabels(["%g" % g[xkey] for g in gg], fontsize=8)
+            ax.set_xticklabels(["%.3g" % g[xkey] for g in gg], fontsize=8)
             ax.set_title(label, fontsize=9); ax.set_xlabel(xlabel)
         axs[0][0].set_ylabel(r"radius [$\mu$m]"); axs[0][0].legend(fontsize=7)
         fig.suptitle(title, fontsize=10); fig.tight_layout(); fig.savefig(fname, dpi=120); plt.close(fig)
