@@ -11,6 +11,8 @@
 #include "checkedRead.H"
 #include "wallPolyPatch.H"
 #include "boundBox.H"
+#include "CapillaryForce.H"
+#include "capillaryForce.H"
 #include <chrono>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -28,6 +30,96 @@ void Foam::GranularCollision<CloudType>::checkSerial() const
             << " pairModel granularContact (the same contact law)."
             << exit(FatalError);
     }
+}
+
+
+template<class CloudType>
+bool Foam::GranularCollision<CloudType>::readCapillaryUpdate
+(
+    const dictionary& coeffDict
+)
+{
+    const word mode
+    (
+        coeffDict.template lookupOrDefault<word>("capillaryUpdate", "linear")
+    );
+    if (mode != "linear" && mode != "frozen")
+    {
+        FatalIOErrorInFunction(coeffDict)
+            << "capillaryUpdate " << mode << " in dictionary "
+            << coeffDict.name() << ": expected linear or frozen"
+            << exit(FatalIOError);
+    }
+    return mode == "linear";
+}
+
+
+template<class CloudType>
+bool Foam::GranularCollision<CloudType>::readDragCoupling
+(
+    const dictionary& coeffDict
+)
+{
+    const word mode
+    (
+        coeffDict.template lookupOrDefault<word>
+        (
+            "dragCoupling",
+            "conservative"
+        )
+    );
+    if (mode != "conservative" && mode != "stock")
+    {
+        FatalIOErrorInFunction(coeffDict)
+            << "dragCoupling " << mode << " in dictionary "
+            << coeffDict.name() << ": expected conservative or stock"
+            << exit(FatalIOError);
+    }
+    return mode == "conservative";
+}
+
+
+template<class CloudType>
+void Foam::GranularCollision<CloudType>::findCapillaryForce() const
+{
+    capSigma_ = 0;
+    capTheta_ = 0;
+    const auto& forces = this->owner().forces();
+    forAll(forces, fi)
+    {
+        const auto* capPtr =
+            dynamic_cast<const CapillaryForce<typename CloudType::kinematicCloudType>*>(&forces[fi]);
+        if (capPtr)
+        {
+            capSigma_ = capPtr->sigma();
+            capTheta_ = capPtr->theta();
+            capCoupled_ = capPtr->coupled() ? 1 : 0;
+            return;
+        }
+    }
+}
+
+
+template<class CloudType>
+inline Foam::vector
+Foam::GranularCollision<CloudType>::capillaryChange(const label i) const
+{
+    // The surface is a plane through the start's depth along the start's
+    // normal: the force is then a function of the position alone (a
+    // potential force) within the fluid step. Held at its start value it
+    // would lag the particle's motion by up to a fluid step, which feeds
+    // energy into the capillary oscillation (a delayed restoring force
+    // acts as a negative damping k dt, with k = 2 pi sigma)
+    if (mag(capD0_[i]) >= 0.5*GREAT)
+    {
+        return Zero;
+    }
+    const scalar d = capD0_[i] + (capN_[i] & (x_[i] - capX0_[i]));
+    return
+        (
+            contactLaws::capillaryForceMag(r_[i], capSigma_, capTheta_, d)
+          - capF0_[i]
+        )*capN_[i];
 }
 
 
@@ -546,6 +638,11 @@ Foam::GranularCollision<CloudType>::GranularCollision
     ),
     vnMax_(0),
     started_(false),
+    dragConservative_(readDragCoupling(this->coeffDict())),
+    capillaryLinear_(readCapillaryUpdate(this->coeffDict())),
+    capSigma_(0),
+    capTheta_(0),
+    capCoupled_(0),
     nBuilds_(0),
     nSubSteps_(0),
     nParticleSteps_(0),
@@ -586,6 +683,11 @@ Foam::GranularCollision<CloudType>::GranularCollision
     rayleighFraction_(cm.rayleighFraction_),
     vnMax_(cm.vnMax_),
     started_(cm.started_),
+    dragConservative_(cm.dragConservative_),
+    capillaryLinear_(cm.capillaryLinear_),
+    capSigma_(cm.capSigma_),
+    capTheta_(cm.capTheta_),
+    capCoupled_(cm.capCoupled_),
     wallPoint_(cm.wallPoint_),
     wallNormal_(cm.wallNormal_),
     nBuilds_(0),
@@ -624,10 +726,27 @@ Foam::label Foam::GranularCollision<CloudType>::nSubCycles() const
     start_.clear();
     start_.reserve(cloud.size());
 
+    // What injection put into UTrans: collide() replaces only the share
+    // of the tracking step
+    UTrans0_ = cloud.UTrans().field();
+
     // The carrier at each parcel (the ParticleForces' caches are valid:
     // KinematicCloud::preEvolve has run)
     typename parcelType::trackingData td(cloud);
     const scalar deltaT = cloud.db().time().deltaTValue();
+
+    findCapillaryForce();
+    const CapillaryForce<typename CloudType::kinematicCloudType>* capPtr = nullptr;
+    if (capSigma_ > 0 && capillaryLinear_)
+    {
+        const auto& forces = cloud.forces();
+        forAll(forces, fi)
+        {
+            capPtr =
+                dynamic_cast<const CapillaryForce<typename CloudType::kinematicCloudType>*>(&forces[fi]);
+            if (capPtr) break;
+        }
+    }
 
     for (parcelType& p : cloud)
     {
@@ -642,11 +761,16 @@ Foam::label Foam::GranularCollision<CloudType>::nSubCycles() const
         // As KinematicParcel::calcVelocity: the non-coupled Sp is ignored
         const vector FcExp(Fcp.Su() + Fcp.Sp()*td.Uc());
 
+        // The capillary force's surface at the start (the same depth and
+        // normal its calcCoupled used for the force in FcExp)
+        vector capN(Zero);
+        const scalar capD = capPtr ? capPtr->depth(p, capN) : GREAT;
+
         start_[key(p.origProc(), p.origId())] =
             startState
             {
                 p.position(), p.U(), p.omega(), p.f(), p.torque(),
-                FcExp + Fncp.Su(), FcExp, Fcp.Sp()
+                FcExp + Fncp.Su(), FcExp, Fcp.Sp(), capD, capN
             };
 
         // The leapfrog half-steps of CollidingParcel::move must not act:
@@ -684,6 +808,12 @@ void Foam::GranularCollision<CloudType>::collide()
     alpha_.setSize(n);
     spInvM_.setSize(n);
     FcExp_.setSize(n);
+    capX0_.setSize(n);
+    capD0_.setSize(n);
+    capN_.setSize(n);
+    capF0_.setSize(n);
+    dCap_.setSize(n);
+    dCap_ = Zero;
     J_.setSize(n);
     J_ = Zero;
     wallXi_.setSize(n*nW);
@@ -717,6 +847,10 @@ void Foam::GranularCollision<CloudType>::collide()
 
                 F_[i] = Ffluid_[i] + it->second.f;
                 T_[i] = it->second.torque;
+
+                capX0_[i] = it->second.x;
+                capD0_[i] = it->second.capDepth;
+                capN_[i] = it->second.capNormal;
             }
             else
             {
@@ -729,10 +863,20 @@ void Foam::GranularCollision<CloudType>::collide()
                 spInvM_[i] = 0;
                 F_[i] = p.f();
                 T_[i] = p.torque();
+                capX0_[i] = x_[i];
+                capD0_[i] = GREAT;
+                capN_[i] = Zero;
                 ++nNew;
             }
 
             r_[i] = 0.5*p.d();
+            capF0_[i] =
+                mag(capD0_[i]) < 0.5*GREAT
+              ? contactLaws::capillaryForceMag
+                (
+                    r_[i], capSigma_, capTheta_, capD0_[i]
+                )
+              : 0;
             invM_[i] = 1/m;
             invI_[i] = 1/p.momentOfInertia();
             alpha_[i] = parcelAlpha(p);
@@ -891,10 +1035,21 @@ void Foam::GranularCollision<CloudType>::collide()
 
             if (coupled)
             {
-                // Coupled impulse at the mid-step velocity
-                J_[i] += h*(FcExp_[i] - (spInvM_[i]/invM_[i])*v_[i]);
+                // The coupled impulse exactly as this half-kick applied it:
+                // the explicit part, the drag implicit at the velocity
+                // after the kick, the capillary change at the old position
+                J_[i] +=
+                    (0.5*h)
+                   *(
+                        FcExp_[i] - (spInvM_[i]/invM_[i])*v_[i]
+                      + capCoupled_*dCap_[i]
+                    );
             }
-            F_[i] = Ffluid_[i];
+            if (capSigma_ > 0 && capillaryLinear_)
+            {
+                dCap_[i] = capillaryChange(i);
+            }
+            F_[i] = Ffluid_[i] + dCap_[i];
             T_[i] = Zero;
 
             if (magSqr(x_[i] - xBuild_[i]) > halfSkinSqr)
@@ -917,6 +1072,17 @@ void Foam::GranularCollision<CloudType>::collide()
                 (v_[i] + (0.5*h*invM_[i])*F_[i])
                /(1 + 0.5*h*spInvM_[i]);
             w_[i] += (0.5*h*invI_[i])*T_[i];
+
+            if (coupled)
+            {
+                // The second half-kick's coupled impulse (new position)
+                J_[i] +=
+                    (0.5*h)
+                   *(
+                        FcExp_[i] - (spInvM_[i]/invM_[i])*v_[i]
+                      + capCoupled_*dCap_[i]
+                    );
+            }
         }
     }
 
@@ -942,7 +1108,7 @@ void Foam::GranularCollision<CloudType>::collide()
         const scalar m = 1/invM_[i];
 
         // f: the contact part of the last force (without the fluid's)
-        const vector Fc(F_[i] - Ffluid_[i]);
+        const vector Fc(F_[i] - Ffluid_[i] - dCap_[i]);
 
         // CollidingParcel::move adds half a fluid step of f/m and torque
         // after collide(): offset it so that the parcel ends with the DEM
@@ -999,16 +1165,37 @@ void Foam::GranularCollision<CloudType>::collide()
         }
     }
 
+    dragShare_.clear();
     if (coupled)
     {
         // The tracking step filled UTrans (reset at the start of
-        // KinematicCloud::evolveCloud) along the tracked path: replace it
-        // with the impulse along the DEM path
-        cloud.UTrans().field() = Zero;
+        // KinematicCloud::evolveCloud) along the tracked path: replace its
+        // share with the impulse along the DEM path
+        cloud.UTrans().field() = UTrans0_;
         for (label i = 0; i < n; ++i)
         {
             const parcelType& p = *parcels[i];
             cloud.UTrans()[p.cell()] -= p.nParticle()*J_[i];
+        }
+
+        if (dragConservative_ && cloud.solution().semiImplicit("U"))
+        {
+            // The carrier's implicit drag coefficient: how much momentum
+            // the parcel would exchange per unit change of the carrier
+            // velocity, m (1 - exp(-Sp dt/m)) <= m, not the stock Sp dt,
+            // which for a particle relaxing faster than the fluid step
+            // (Sp dt/m ~ 5 in the liquid here) overstates it and takes
+            // momentum from the carrier that no particle receives.
+            // correctDragVelocities() hands the particles their share.
+            cloud.UCoeff().field() = 0;
+            dragShare_.reserve(n);
+            for (label i = 0; i < n; ++i)
+            {
+                const parcelType& p = *parcels[i];
+                const scalar f = 1 - exp(-spInvM_[i]*deltaT);
+                dragShare_[key(p.origProc(), p.origId())] = f;
+                cloud.UCoeff()[p.cell()] += p.nParticle()*f/invM_[i];
+            }
         }
     }
 
@@ -1039,6 +1226,29 @@ void Foam::GranularCollision<CloudType>::collide()
     Info<< " s, " << nContacts << " contacts, "
         << nBuilds_ - nBuilds0 << " list builds, "
         << scalar(n)*nSub/(elapsed + VSMALL) << " particle-steps/s" << endl;
+}
+
+
+template<class CloudType>
+void Foam::GranularCollision<CloudType>::correctDragVelocities
+(
+    const volVectorField& U
+)
+{
+    if (dragShare_.empty())
+    {
+        return;
+    }
+    const volVectorField& U0 = U.oldTime();
+    for (parcelType& p : this->owner())
+    {
+        const auto it = dragShare_.find(key(p.origProc(), p.origId()));
+        if (it != dragShare_.end())
+        {
+            const label celli = p.cell();
+            p.U() += it->second*(U[celli] - U0[celli]);
+        }
+    }
 }
 
 

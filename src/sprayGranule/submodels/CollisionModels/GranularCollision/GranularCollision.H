@@ -197,6 +197,13 @@ class GranularCollision
             //- The implicit coefficient Sp (coupled forces only, as in
             //  KinematicParcel::calcVelocity) [kg/s]
             scalar Sp;
+
+            //- The capillary force's depth of the centre below the
+            //  liquid surface [m] (+-GREAT: none) and the unit normal
+            //  into the liquid at the start: the linearised surface that
+            //  the sub-steps move the particle against
+            scalar capDepth;
+            vector capNormal;
         };
 
 
@@ -229,9 +236,36 @@ class GranularCollision
         //- True once the first fluid step has been done
         bool started_;
 
+        //- Semi-implicit drag: the carrier's coefficient m (1 - exp(-Sp
+        //  dt/m)) with the particles' share handed back after the fluid
+        //  solve (true, 'dragCoupling conservative'), or the stock Sp dt
+        //  and no share ('dragCoupling stock': steadier, not momentum-exact)
+        bool dragConservative_;
+
+        //- Move the capillary force with the particle within a fluid step
+        //  (capillaryUpdate linear) or hold it (frozen)
+        bool capillaryLinear_;
+
+        //- Surface tension and contact angle of the cloud's capillary
+        //  force (found in nSubCycles(); sigma = 0: none)
+        mutable scalar capSigma_;
+        mutable scalar capTheta_;
+
+        //- 1 if its reaction is coupled to the carrier, else 0
+        mutable scalar capCoupled_;
+
         //- Wall planes: a point and the unit normal into the domain
         DynamicList<point> wallPoint_;
         DynamicList<vector> wallNormal_;
+
+        //- The carrier's momentum source before the tracking step
+        //  (injection moves new parcels through the mesh before
+        //  nSubCycles(); their share stays in UTrans) [kg m/s]
+        mutable vectorField UTrans0_;
+
+        //- Drag relaxation share f = 1 - exp(-Sp dt/m) of every parcel in
+        //  the last collide(), by identity (semi-implicit drag only)
+        std::unordered_map<std::uint64_t, scalar> dragShare_;
 
         //- Start states by identity, recorded in nSubCycles()
         mutable std::unordered_map<std::uint64_t, startState> start_;
@@ -258,6 +292,15 @@ class GranularCollision
             //  particle received over the fluid step [N, kg m/s]
             DynamicList<vector> FcExp_;
             DynamicList<vector> J_;
+
+            //- The capillary force during the fluid step (capillaryUpdate
+            //  linear): start position, depth and normal, the magnitude
+            //  at the start (in Ffluid_ and FcExp_) and the change since
+            DynamicList<vector> capX0_;
+            DynamicList<scalar> capD0_;
+            DynamicList<vector> capN_;
+            DynamicList<scalar> capF0_;
+            DynamicList<vector> dCap_;
 
             //- Positions at the last list build
             DynamicList<vector> xBuild_;
@@ -319,6 +362,21 @@ class GranularCollision
 
         //- Stop in parallel runs (no halo exchange yet)
         void checkSerial() const;
+
+        //- dragCoupling: conservative (true, default) or stock (false)
+        static bool readDragCoupling(const dictionary& coeffDict);
+
+        //- capillaryUpdate: linear (true, default) or frozen (false)
+        static bool readCapillaryUpdate(const dictionary& coeffDict);
+
+        //- Find the cloud's capillary force: its sigma and Theta
+        //  (capSigma_ = 0 without one)
+        void findCapillaryForce() const;
+
+        //- The change of the capillary force of particle i since the
+        //  start of the fluid step, at its current position x_[i] against
+        //  the surface linearised at the start [N]
+        inline vector capillaryChange(const label i) const;
 
         //- Read walls: planes from the mesh's flat wall patches
         void setWalls(const dictionary& coeffDict);
@@ -385,6 +443,14 @@ public:
 
         //- All the DEM sub-steps of the fluid step, then the write-back
         virtual void collide();
+
+        //- With the drag coupled semi-implicitly (sourceTerms U
+        //  semiImplicit): give every parcel the share of the carrier's
+        //  velocity change over the fluid step that the carrier's implicit
+        //  drag term took from it, dv = f (U - U.oldTime()) at its cell,
+        //  f = 1 - exp(-Sp dt/m) (collide() put f m into UCoeff). The
+        //  momentum exchange is then exact; call after the fluid solve
+        void correctDragVelocities(const volVectorField& U);
 };
 
 

@@ -215,6 +215,7 @@ Foam::CapillaryForce<CloudType>::CapillaryForce
             "cellPoint"
         )
     ),
+    coupled_(this->coeffs().template lookupOrDefault<bool>("coupled", true)),
     tetFieldPtr_(nullptr),
     tetFieldPointPtr_(nullptr),
     alphaInterpPtr_(nullptr),
@@ -254,6 +255,7 @@ Foam::CapillaryForce<CloudType>::CapillaryForce(const CapillaryForce& cf)
     sigma_(cf.sigma_),
     depth_(cf.depth_),
     interpolationScheme_(cf.interpolationScheme_),
+    coupled_(cf.coupled_),
     tetFieldPtr_(nullptr),
     tetFieldPointPtr_(nullptr),
     alphaInterpPtr_(nullptr),
@@ -655,6 +657,31 @@ Foam::forceSuSp Foam::CapillaryForce<CloudType>::calcCoupled
     const scalar mass,
     const scalar Re,
     const scalar muc
+) const
+{
+    return coupled_ ? force(p) : forceSuSp(Zero);
+}
+
+
+template<class CloudType>
+Foam::forceSuSp Foam::CapillaryForce<CloudType>::calcNonCoupled
+(
+    const typename CloudType::parcelType& p,
+    const typename CloudType::parcelType::trackingData& td,
+    const scalar dt,
+    const scalar mass,
+    const scalar Re,
+    const scalar muc
+) const
+{
+    return coupled_ ? forceSuSp(Zero) : force(p);
+}
+
+
+template<class CloudType>
+Foam::forceSuSp Foam::CapillaryForce<CloudType>::force
+(
+    const typename CloudType::parcelType& p
 ) const
 {
     forceSuSp value(Zero);

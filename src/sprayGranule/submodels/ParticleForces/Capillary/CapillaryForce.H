@@ -86,6 +86,7 @@ Usage
         theta       | contact angle Theta, 0 < theta < 180 [deg] | yes |
         sigma       | surface tension, > 0 [N/m]               | no  | sigma of transportProperties
         depth       | distance, linear or interpolated (see above) | no | distance
+        coupled     | its reaction acts on the carrier (eq. 11) | no | yes
         interpolationScheme | interpolation of alpha, grad(alpha) when interpolated | no | cellPoint
     \endtable
 
@@ -153,6 +154,10 @@ private:
 
         //- Interpolation scheme for alpha and grad(alpha) (interpolated)
         const word interpolationScheme_;
+
+        //- Does the reaction act on the carrier (eq. 11)? (coupled yes:
+        //  the force is returned by calcCoupled, else by calcNonCoupled)
+        const bool coupled_;
 
         //- The cell field interpolated tet-linearly while cached: the
         //  signed distance [m] (distance) or alpha [-] (linear)
@@ -267,7 +272,28 @@ public:
             //  release them (store = false)
             virtual void cacheFields(const bool store);
 
-            //- Capillary force as an explicit coupled force [N]
+            //- Is the reaction coupled to the carrier?
+            bool coupled() const
+            {
+                return coupled_;
+            }
+
+            //- The capillary force as an explicit force [N]
+            forceSuSp force(const typename CloudType::parcelType& p) const;
+
+            //- Capillary force as an explicit non-coupled force (coupled
+            //  no) [N]
+            virtual forceSuSp calcNonCoupled
+            (
+                const typename CloudType::parcelType& p,
+                const typename CloudType::parcelType::trackingData& td,
+                const scalar dt,
+                const scalar mass,
+                const scalar Re,
+                const scalar muc
+            ) const;
+
+            //- Capillary force as an explicit coupled force (coupled yes) [N]
             virtual forceSuSp calcCoupled
             (
                 const typename CloudType::parcelType& p,
