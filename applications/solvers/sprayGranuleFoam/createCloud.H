@@ -74,5 +74,25 @@ if (cloudCoupling != "cell" && cloudCoupling != "massWeighted")
 }
 const bool cloudCouplingSpread(cloudCoupling == "massWeighted");
 
+// Where the particles' reaction enters the momentum balance (evolveCloud.H)
+const word cloudForceIn
+(
+    runTime.controlDict().getOrDefault<word>("cloudForceIn", "cells")
+);
+if (cloudForceIn != "cells" && cloudForceIn != "faces")
+{
+    FatalIOErrorInFunction(runTime.controlDict())
+        << "Entry 'cloudForceIn' = " << cloudForceIn << " in dictionary "
+        << runTime.controlDict().name() << " is not one of"
+        << " (cells faces)" << exit(FatalIOError);
+}
+const bool cloudForceInFaces(cloudForceIn == "faces");
+
+// Print the momentum of carrier and particles every step (momentumReport.H)
+const bool momentumReport
+(
+    runTime.controlDict().getOrDefault<bool>("momentumReport", false)
+);
+
 // Implicit part of the cloud's momentum source (zero without a cloud)
 tmp<fvVectorMatrix> cloudSU(new fvVectorMatrix(U, dimForce));

@@ -13,12 +13,20 @@ if (cloudPtr.valid())
     Info<< "Cloud " << cloud.name() << ": " << returnReduce(cloud.size(), sumOp<label>())
         << " parcels" << endl;
 
-    // Explicit reaction force density; the implicit part (drag) stays in
-    // cloudSU and enters the momentum matrix
+    // The particles' impulse on the carrier, UTrans/(V dt), as the force
+    // density cloudForce (it also enters the face fluxes of pEqn.H, like
+    // gravity); the semi-implicit drag's two parts, -Sp(UCoeff/(V dt), U)
+    // and UCoeff/(V dt) U^n, stay together in the momentum matrix cloudSU,
+    // cell-centred like the ddt term they resemble: split between matrix
+    // and face fluxes they do not cancel where UCoeff varies, and the
+    // carrier lost ~18 % of the momentum the particles handed over
+    // (validation/momentum)
     cloudSU = cloud.SU(U);
-    cloudForce.primitiveFieldRef() = -cloudSU().source()/mesh.V();
+    const scalar dtCloud = runTime.deltaTValue();
+    cloudForce.primitiveFieldRef() =
+        cloud.UTrans().field()/(mesh.V().field()*dtCloud);
     cloudForce.correctBoundaryConditions();
-    cloudSU.ref().source() = Zero;
+    cloudSU.ref().source() += cloud.UTrans().field()/dtCloud;
 
     // Eq. 11 puts the reaction in the particle's own cell; 'massWeighted'
     // spreads it by mass over the cell and its face neighbours (total kept),
@@ -27,5 +35,18 @@ if (cloudPtr.valid())
     if (cloudCouplingSpread)
     {
         cloudForce = sprayGranule::massWeightedSpread(cloudForce, rho);
+    }
+
+    // 'cloudForceIn cells': the reaction as a source of the momentum matrix
+    // (in HbyA, so the cell-centred velocity receives exactly the impulse
+    // the particles gave up); 'faces': in the body-force flux phig like
+    // gravity (pEqn.H), which balances pressure better but where alpha
+    // jumps (rAU 1000x larger in the gas) the interpolated flux drops part
+    // of a liquid cell's force: ~half in validation/momentum's slab case
+    if (!cloudForceInFaces)
+    {
+        cloudSU.ref().source() -= cloudForce.primitiveField()*mesh.V();
+        cloudForce.primitiveFieldRef() = Zero;
+        cloudForce.correctBoundaryConditions();
     }
 }

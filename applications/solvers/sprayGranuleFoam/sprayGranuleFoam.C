@@ -38,6 +38,7 @@ Description
 #include "evaporationModel.H"
 #include "interfaceCurvature.H"
 #include "massWeightedSpread.H"
+#include "correctCloudDrag.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -118,7 +119,15 @@ int main(int argc, char *argv[])
             }
         }
 
+        // The particles' share of the carrier's velocity change under the
+        // semi-implicit drag coupling (exact momentum exchange)
+        if (cloudPtr.valid())
+        {
+            correctCloudDrag(cloudPtr(), U);
+        }
+
         #include "evaporationReport.H"
+        #include "momentumReport.H"
 
         runTime.write();
 

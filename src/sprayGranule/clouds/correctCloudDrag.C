@@ -1,0 +1,28 @@
+/*---------------------------------------------------------------------------*\
+  sprayGranuleFoam: drying of a single droplet of ceramic suspension
+  Copyright (C) 2026 sprayGranuleFoam developers
+  License: GNU General Public License v3 or later (see LICENSE)
+\*---------------------------------------------------------------------------*/
+
+#include "correctCloudDrag.H"
+#include "GranularCollision.H"
+#include "volFields.H"
+
+// * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
+
+void Foam::correctCloudDrag(sprayGranuleCloud& cloud, const volVectorField& U)
+{
+    auto* enginePtr =
+        dynamic_cast<GranularCollision<sprayGranuleCloud>*>
+        (
+            &cloud.collision()
+        );
+
+    if (enginePtr)
+    {
+        enginePtr->correctDragVelocities(U);
+    }
+}
+
+
+// ************************************************************************* //
