@@ -77,7 +77,7 @@ const bool cloudCouplingSpread(cloudCoupling == "massWeighted");
 // Where the particles' reaction enters the momentum balance (evolveCloud.H)
 const word cloudForceIn
 (
-    runTime.controlDict().getOrDefault<word>("cloudForceIn", "cells")
+    runTime.controlDict().getOrDefault<word>("cloudForceIn", "faces")
 );
 if (cloudForceIn != "cells" && cloudForceIn != "faces")
 {

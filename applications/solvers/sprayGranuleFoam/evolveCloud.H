@@ -37,12 +37,13 @@ if (cloudPtr.valid())
         cloudForce = sprayGranule::massWeightedSpread(cloudForce, rho);
     }
 
-    // 'cloudForceIn cells': the reaction as a source of the momentum matrix
-    // (in HbyA, so the cell-centred velocity receives exactly the impulse
-    // the particles gave up); 'faces': in the body-force flux phig like
-    // gravity (pEqn.H), which balances pressure better but where alpha
-    // jumps (rAU 1000x larger in the gas) the interpolated flux drops part
-    // of a liquid cell's force: ~half in validation/momentum's slab case
+    // 'cloudForceIn faces' (default): the reaction in the body-force flux
+    // phig like gravity (pEqn.H, rAUf (F_f & S_f)), so that the pressure
+    // can balance its irrotational part: the capillary reaction pushes the
+    // liquid out where the surface pulls the particles in, and only the
+    // unresolved menisci's pressure holds it in reality; as a matrix source
+    // ('cells', exact momentum exchange at an interface) it drove currents
+    // that loosened the granule (validation/momentum, README)
     if (!cloudForceInFaces)
     {
         cloudSU.ref().source() -= cloudForce.primitiveField()*mesh.V();

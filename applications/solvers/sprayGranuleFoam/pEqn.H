@@ -25,7 +25,10 @@
             surfaceTensionForce
           - ghf*fvc::snGrad(rho)
         )*rAUf*mesh.magSf()
-      + fvc::flux(rAU*cloudForce)
+      // As gravity: the face force times rAUf (the form fvc::flux(rAU*F)
+      // dropped about half of a liquid cell's force on a face to a gas
+      // cell, where rAU is 1000x larger: validation/momentum)
+      + rAUf*(fvc::interpolate(cloudForce) & mesh.Sf())
     );
 
     phiHbyA += phig;
