@@ -56,6 +56,7 @@ int main(int argc, char *argv[])
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
     #include "createTime.H"
+    #include "checkStartTime.H"
     #include "createMesh.H"
     #include "createControl.H"
     #include "createTimeControls.H"
@@ -85,6 +86,7 @@ int main(int argc, char *argv[])
         #include "setDeltaT.H"
 
         ++runTime;
+        #include "writeCompleteClear.H"
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
@@ -130,6 +132,7 @@ int main(int argc, char *argv[])
         #include "momentumReport.H"
 
         runTime.write();
+        #include "writeCompleteMark.H"
 
         runTime.printExecutionTime(Info);
     }

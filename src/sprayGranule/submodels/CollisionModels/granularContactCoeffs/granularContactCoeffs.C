@@ -7,6 +7,61 @@
 
 #include "granularContactCoeffs.H"
 #include "checkedRead.H"
+#include "localIOdictionary.H"
+#include "objectRegistry.H"
+#include "Time.H"
+#include "Pstream.H"
+
+// * * * * * * * * * * * * * * * Local Classes * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- The sub-cycle memory of a granularContactCoeffs as a per-processor
+//  dictionary in the time directories: written with the fields, read at
+//  construction when the start time has it
+class granularContactState
+:
+    public localIOdictionary
+{
+    const granularContactCoeffs& coeffs_;
+
+public:
+
+    granularContactState
+    (
+        const IOobject& io,
+        const granularContactCoeffs& coeffs
+    )
+    :
+        localIOdictionary(io),
+        coeffs_(coeffs)
+    {}
+
+    //- The memory at the end of the fluid step, to 17 digits: a restart
+    //  must see the same numbers bit for bit. vElastic is the maximum over
+    //  the processors (it is reduced at the next choice anyway), so a
+    //  reconstructed or re-decomposed case keeps it.
+    virtual bool writeData(Ostream& os) const
+    {
+        dictionary& d = const_cast<granularContactState&>(*this);
+        d.set("vRef", coeffs_.vRef_);
+        d.set("tRef", coeffs_.tRef_);
+        d.set
+        (
+            "vElastic",
+            returnReduce(coeffs_.vElastic_, maxOp<scalar>())
+        );
+        d.set("nSubCyclesOld", coeffs_.nSubCyclesOld_);
+
+        const int precision = os.precision(17);
+        const bool ok = localIOdictionary::writeData(os);
+        os.precision(precision);
+        return ok;
+    }
+};
+
+} // End namespace Foam
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -45,7 +100,8 @@ Foam::granularContactCoeffs::granularContactCoeffs(const dictionary& dict)
     nSubCyclesOld_(-1),
     vRef_(0),
     tRef_(-GREAT),
-    vElastic_(0)
+    vElastic_(0),
+    statePtr_()
 {
     if (omegaWet_ > omegaDry_)
     {
@@ -64,6 +120,81 @@ Foam::granularContactCoeffs::granularContactCoeffs(const dictionary& dict)
             << dict.name() << nl
             << "    Contacts are under-resolved: expect errors of several"
             << " percent in contact time and restitution." << endl;
+    }
+}
+
+
+Foam::granularContactCoeffs::granularContactCoeffs
+(
+    const granularContactCoeffs& c
+)
+:
+    E_(c.E_),
+    nu_(c.nu_),
+    gamma_(c.gamma_),
+    kappa_(c.kappa_),
+    mu_(c.mu_),
+    omegaWet_(c.omegaWet_),
+    omegaDry_(c.omegaDry_),
+    collisionResolutionSteps_(c.collisionResolutionSteps_),
+    nSubCyclesOld_(c.nSubCyclesOld_),
+    vRef_(c.vRef_),
+    tRef_(c.tRef_),
+    vElastic_(c.vElastic_),
+    statePtr_()
+{}
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::granularContactCoeffs::~granularContactCoeffs()
+{}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::granularContactCoeffs::attachState
+(
+    const objectRegistry& db,
+    const word& who,
+    const fileName& local
+) const
+{
+    // "granularCollision(walls)" -> "granularCollisionwalls"
+    const word name(word::validate(who) + "State");
+
+    // Only the first model of that name is written (a copy of a model
+    // would register the same name)
+    const bool first = !db.foundObject<regIOobject>(name);
+
+    granularContactState* s = new granularContactState
+    (
+        IOobject
+        (
+            name,
+            // The first call comes in the first step, after ++runTime:
+            // the memory is in the start time's directory
+            db.time().timeName(db.time().startTime().value()),
+            local,
+            db,
+            first ? IOobject::READ_IF_PRESENT : IOobject::NO_READ,
+            first ? IOobject::AUTO_WRITE : IOobject::NO_WRITE,
+            first
+        ),
+        *this
+    );
+    statePtr_.reset(s);
+
+    if (first && s->found("vRef"))
+    {
+        vRef_ = s->get<scalar>("vRef");
+        tRef_ = s->get<scalar>("tRef");
+        vElastic_ = max(vElastic_, s->get<scalar>("vElastic"));
+        nSubCyclesOld_ = s->get<label>("nSubCyclesOld");
+
+        Info<< who << ": restarted the sub-cycle memory from "
+            << s->objectPath() << ": vRef " << vRef_ << " m/s at t = "
+            << tRef_ << " s, vElastic " << vElastic_ << " m/s" << endl;
     }
 }
 

@@ -33,6 +33,13 @@ Description
     balance (2/3) Ebar sqrt(rBar) h^{3/2} = omega A(h)). Without v_coh a
     cohesive packing at rest would get a single sub-cycle and explode.
 
+    Restart: the remembered impact speed, its time and the stored-energy
+    speed of the last fluid step are part of the state of the run. They are
+    written with every time directory to
+    <time>/uniform/lagrangian/<cloud>/<model>State (17 digits, whatever
+    writePrecision) and read back on a restart, so that the first fluid
+    step after the restart takes the sub-cycles the uninterrupted run took.
+
 Usage
     \verbatim
     granularContactCoeffs
@@ -69,6 +76,7 @@ SourceFiles
 #define granularContactCoeffs_H
 
 #include "dictionary.H"
+#include "regIOobject.H"
 #include "granularContactLaw.H"
 #include "cloudExtremes.H"
 
@@ -122,8 +130,28 @@ class granularContactCoeffs
         //  since the last sub-cycle choice, sqrt(2 E_el/m*) [m/s]
         mutable scalar vElastic_;
 
+        //- The memory above on disk (restart); attached by the first
+        //  nSubCycles(who, cloud, wall) call
+        mutable autoPtr<regIOobject> statePtr_;
+
+
+    // Private Member Functions
+
+        //- Attach the state to the registry db (the mesh) as the object
+        //  <who>State in local (uniform/lagrangian/<cloud>) and, if the
+        //  start time has it, read the memory back
+        void attachState
+        (
+            const objectRegistry& db,
+            const word& who,
+            const fileName& local
+        ) const;
+
 
 public:
+
+    //- The state object writes the memory
+    friend class granularContactState;
 
     //- Fewer steps per contact than this under-resolve the contact
     static const scalar minResolutionSteps;
@@ -133,6 +161,14 @@ public:
 
         //- Read and check from the model's Coeffs dictionary
         explicit granularContactCoeffs(const dictionary& coeffDict);
+
+        //- Copy the coefficients and the memory; the copy attaches its own
+        //  state object (a copy of a model is not written)
+        granularContactCoeffs(const granularContactCoeffs& c);
+
+
+    //- Destructor
+    ~granularContactCoeffs();
 
 
     // Access
@@ -230,6 +266,16 @@ public:
         ) const
         {
             const cloudExtremes ext(cloud);
+
+            if (!statePtr_.valid())
+            {
+                attachState
+                (
+                    cloud.mesh(),
+                    who,
+                    fileName("uniform")/CloudType::prefix/cloud.name()
+                );
+            }
 
             if (!ext.any)
             {
