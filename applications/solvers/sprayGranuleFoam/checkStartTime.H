@@ -21,8 +21,9 @@
             << " so the run that wrote it was stopped while writing." << nl
             << "    Restart from the latest complete time: move the"
             << " incomplete directories aside with" << nl
-            << "        sgCleanIncompleteTimes " << runTime.path() << nl
-            << "    (bin/, lists the times with foamListTimes), or set"
+            << "        $SPRAYGRANULE_DIR/bin/sgCleanIncompleteTimes "
+            << runTime.globalPath() << nl
+            << "    (it lists the times with foamListTimes), or set"
             << " startFrom startTime with an earlier startTime." << nl
             << "    If you know the directory is complete (written before"
             << " this check existed), create uniform/writeComplete in it."

@@ -1,0 +1,284 @@
+# Cases and steps shared by Alltest and Allrun (bash; source after
+# etc/bashrc and bin/caseTools.sh)
+#
+# The case: tutorials/singleGranule shrunk as validation/granuleCase does
+# (200 um drop, ~300 particles of 20 um at 30 vol%, 12^3 cells of 33 um):
+# capillary force, Stokes drag, wet/dry cohesion and friction (mu = 2), so
+# that within 0.5 ms the packing is full of sliding contacts with
+# tangential histories (collision records).
+
+tut="$SPRAYGRANULE_DIR/tutorials/singleGranule"
+
+# rsCase CASE MODEL WRITEINTERVAL ENDTIME [WRITECONTROL]: the small granule
+# with collisionModel MODEL (pairCollision | granularCollision), written
+# every WRITEINTERVAL (time steps with WRITECONTROL timeStep, the default;
+# seconds with adjustableRunTime) to 17 digits (ASCII: the records stay
+# readable)
+rsCase() {
+    local c="$1" model="$2" wi="$3" end="$4" wc="${5:-timeStep}"
+    sgCopyCase "$tut" "$c"
+    sed -i 's/^scale .*/scale   0.4e-3;/; s/^N .*/N       12;/' "$c/system/blockMeshDict"
+    sgSet "$c" system/setAlphaFieldDict radius 100e-6
+    sgSet "$c" system/setAlphaFieldDict origin "(2e-4 2e-4 2e-4)"
+    sgSet "$c" system/controlDict writeControl "$wc"
+    sgSet "$c" system/controlDict writeInterval "$wi"
+    sgSet "$c" system/controlDict endTime "$end"
+    sgSet "$c" system/controlDict writePrecision 17
+    sgSet "$c" system/controlDict writeFormat ascii
+    sgSet "$c" constant/kinematicCloudProperties subModels.collisionModel "$model"
+    sgMeshDrop "$c"
+    (cd "$c" && granulePack -radius 100e-6 -centre '(2e-4 2e-4 2e-4)' -diameter 20e-6 \
+        -fraction 0.3 -seed 1 > log.granulePack 2>&1)
+}
+
+# rsRun CASE NP LOG: the solver, serial (NP 1) or on NP ranks
+rsRun() {
+    local c="$1" np="$2" log="$3"
+    if [ "$np" -gt 1 ]; then
+        (cd "$c" && timeout 900 mpirun -np "$np" sprayGranuleFoam -parallel > "$log" 2>&1)
+    else
+        (cd "$c" && timeout 900 sprayGranuleFoam > "$log" 2>&1)
+    fi
+}
+
+# rsFork SRC DST TIME: a copy of the case SRC holding only its mesh, 0/ and
+# the time TIME (serial and processor folders): the run restarts from TIME.
+# The copy gets the old time stamps of a real restart: with runTimeModifiable
+# yes, OpenFOAM re-reads a dictionary modified less than fileModificationSkew
+# (10 s) before the start while it runs, at a moment that depends on the
+# machine's speed, and the stock path's results then vary from run to run in
+# the 11th digit (measured: two restarts of the same files 9e-11 d apart)
+rsFork() {
+    local src="$1" dst="$2" t="$3"
+    rm -rf "$dst"; mkdir -p "$dst"
+    (cd "$src" && tar cf - --exclude='log.*' --exclude='postProcessing' \
+        --exclude='[1-9]*' --exclude='0.[0-9]*' .) | (cd "$dst" && tar xf -)
+    local d
+    for d in "$src" "$src"/processor*; do
+        [ -d "$d/$t" ] || continue
+        local rel="${d#$src}"
+        mkdir -p "$dst$rel"
+        cp -r "$d/$t" "$dst$rel/"
+        # processor folders: drop later times that tar copied
+        if [ -n "$rel" ]; then
+            (cd "$dst$rel" && for x in [0-9]*; do
+                [ "$x" = 0 ] || [ "$x" = "$t" ] || rm -rf "$x"; done)
+        fi
+    done
+    find "$dst" -exec touch -h -d '1 hour ago' {} +
+}
+
+# rsLatest CASE: the latest time folder of a case (or of its processor0)
+rsLatest() {
+    local d="$1"
+    [ -d "$d/processor0" ] && d="$d/processor0"
+    (cd "$d" && ls -d [0-9]* 2>/dev/null | sort -g | tail -1)
+}
+
+# rsCompare NAME A B TIME TOLX TOLXI [TIMEB]: PASS/FAIL lines for the
+# particle positions (max |dx|/d), the tangential histories (max |dxi| /
+# max |xi|) and the records (every one of A in B and back); a row per
+# figure in $RS_CSV when set
+rsCompare() {
+    local name="$1" a="$2" b="$3" t="$4" tolX="$5" tolXi="$6" tb="${7:-$4}"
+    local out ok=0
+    out=$(python3 compareStates.py "$a" "$b" "$t" --timeB "$tb") || { echo "FAIL $name: compareStates.py"; return 1; }
+    get() { awk -v k="$1" '$1==k {print $2}' <<< "$out"; }
+    local dx dxi miss recs n
+    dx=$(get dx_over_d); dxi=$(get dxi_rel); miss=$(get recordsMissing); recs=$(get recordsA)
+    n=$(( $(get nA) - $(get nB) ))
+    sgCheck "${name}_positions" "$dx" "<" "$tolX" "max |dx|/d at t = $t" || ok=1
+    sgCheck "${name}_tangentialHistory" "$dxi" "<" "$tolXi" "max |dxi|/max|xi| over $recs contact records" || ok=1
+    sgCheck "${name}_recordsBack" "$(( ${miss:-1} + ${n#-} ))" "<" 0.5 "records or particles missing on one side (of $recs)" || ok=1
+    if [ -n "$RS_CSV" ]; then
+        echo "${name}_positions,$dx,$tolX,d,${RS_RUNTIME:-}" >> "$RS_CSV"
+        echo "${name}_tangentialHistory,$dxi,$tolXi,-,${RS_RUNTIME:-}" >> "$RS_CSV"
+        echo "${name}_recordsMissing,$miss,0,-,${RS_RUNTIME:-}" >> "$RS_CSV"
+        echo "${name}_contactRecords,$recs,,-,${RS_RUNTIME:-}" >> "$RS_CSV"
+    fi
+    return $ok
+}
+
+# rsTimeOfStep CASE N: the written time of time step N (uniform/time index)
+rsTimeOfStep() {
+    local d="$1" t
+    [ -d "$d/processor0" ] && d="$d/processor0"
+    for t in $(cd "$d" && ls -d [0-9]* | sort -g); do
+        if [ -f "$d/$t/uniform/time" ] && \
+           [ "$(sed -n 's/^index *\([0-9]*\);/\1/p' "$d/$t/uniform/time")" = "$2" ]; then
+            echo "$t"; return 0
+        fi
+    done
+    return 1
+}
+
+# rsRecordFields TIMEDIR: how many collisionRecords* fields the cloud has
+rsRecordFields() {
+    ls "$1/lagrangian/kinematicCloud" | grep -c '^collisionRecords'
+}
+
+# rsContinue CASE NP: the restart of a prepared case (old time stamps, see
+# rsFork), its wall time in RS_RUNTIME
+rsContinue() {
+    find "$1" -exec touch -h -d '1 hour ago' {} +
+    RS_RUNTIME=0
+    rsTimed rsRun "$1" "$2" log.sprayGranuleFoam
+}
+
+# rsTimed CMD...: run CMD, add its wall time [s] to RS_RUNTIME
+rsTimed() {
+    local s=$(date +%s.%N)
+    "$@"; local rc=$?
+    RS_RUNTIME=$(python3 -c "print(round(${RS_RUNTIME:-0} + $(date +%s.%N) - $s, 1))")
+    return $rc
+}
+
+# rsSuite WORK N1 N2 END: every restart path, stopped at step N1 and compared
+# at step N2 (END: an endTime between steps N2 and N2 + 1); PASS/FAIL lines
+rsSuite() {
+    local w="$1" n1="$2" n2="$3" end="$4" st=0 t1 t2
+
+    # 1. Serial, both DEM paths: uninterrupted and restarted
+    local m
+    for m in granularCollision pairCollision; do
+        RS_RUNTIME=0
+        rsCase "$w/serial_$m" $m 5 "$end"
+        rsTimed rsRun "$w/serial_$m" 1 log.sprayGranuleFoam
+        t1=$(rsTimeOfStep "$w/serial_$m" "$n1"); t2=$(rsTimeOfStep "$w/serial_$m" "$n2")
+        [ -n "$t1" ] && [ -n "$t2" ] || { echo "FAIL serial_$m: no time directory at steps $n1/$n2"; st=1; continue; }
+        rsFork "$w/serial_$m" "$w/serial_${m}_restart" "$t1"
+        rsTimed rsRun "$w/serial_${m}_restart" 1 log.sprayGranuleFoam
+        grep -q "restarted the sub-cycle memory" "$w/serial_${m}_restart/log.sprayGranuleFoam" \
+            || { echo "FAIL serial_${m}_memory: the sub-cycle memory was not read back"; st=1; }
+        rsCompare "restart_serial_$m" "$w/serial_$m" "$w/serial_${m}_restart" "$t2" 1e-10 1e-8 || st=1
+    done
+    echo "t1 = $t1 (step $n1), t2 = $t2 (step $n2)"
+
+    # 2. Two ranks (stock path): uninterrupted, restarted on 2 ranks
+    local p="$w/parallel"
+    RS_RUNTIME=0
+    rsCase "$p" pairCollision 5 "$end"
+    (cd "$p" && decomposePar > log.decomposePar 2>&1)
+    rsTimed rsRun "$p" 2 log.sprayGranuleFoam
+    rsFork "$p" "$p"_restart "$t1"
+    rsTimed rsRun "$p"_restart 2 log.sprayGranuleFoam
+    rsCompare restart_parallel_pairCollision "$p" "$p"_restart "$t2" 1e-9 1e-7 || st=1
+
+    # Reference for the paths that change the decomposition: how far an
+    # uninterrupted serial and an uninterrupted 2-rank run are apart at t2
+    # (particles matched by position at step 5: the two runs number them
+    # differently). A continuation on another decomposition can not be
+    # closer to the other run than that; it must stay within twice of it.
+    local t0 ref refX refXi
+    t0=$(rsTimeOfStep "$p" 5)
+    ref=$(python3 compareStates.py "$w/serial_pairCollision" "$p" "$t2" --match "$t0")
+    refX=$(awk '$1=="dx_over_d"{print $2}' <<< "$ref")
+    refXi=$(awk '$1=="dxi_rel"{print $2}' <<< "$ref")
+    echo "INFO uninterrupted serial vs 2 ranks at t2: max |dx|/d $refX, histories $refXi"
+    if [ -n "$RS_CSV" ]; then
+        echo "uninterrupted_serialVsParallel_positions,$refX,,d," >> "$RS_CSV"
+        echo "uninterrupted_serialVsParallel_tangentialHistory,$refXi,,-," >> "$RS_CSV"
+    fi
+    local tolX tolXi
+    tolX=$(python3 -c "print('%.3g' % (2*$refX))"); tolXi=$(python3 -c "print('%.3g' % (2*$refXi))")
+
+    # 3. reconstructPar: ASCII skips the records unless they are named
+    local r="$w/reconstructed"
+    rsFork "$p" "$r" "$t1"
+    cp -r "$r" "$r"_plain
+    (cd "$r"_plain && reconstructPar -time "$t1" > log.reconstructPar 2>&1 && rm -rf processor*)
+    local nDefault
+    nDefault=$(rsRecordFields "$r"_plain/"$t1")
+    echo "INFO reconstructPar_ascii_default: $nDefault of 7 collisionRecords* fields reconstructed (v1912 skips the ASCII labelFieldField/vectorFieldField ones)"
+    [ -n "$RS_CSV" ] && echo "reconstructPar_default_recordFields,$nDefault,,-," >> "$RS_CSV"
+    # ... and the restart from it stops (not silently without histories)
+    (cd "$r"_plain && timeout 120 sprayGranuleFoam > log.sprayGranuleFoam 2>&1)
+    sgExpectFatal reconstructPar_plain_restartRefused "$r"_plain/log.sprayGranuleFoam \
+        "cannot find file" "collisionRecords" || st=1
+    (cd "$r" && "$SPRAYGRANULE_DIR"/bin/sgReconstructPar -time "$t1" > log.reconstructPar 2>&1)
+    local nFixed
+    nFixed=$(rsRecordFields "$r/$t1")
+    sgCheck reconstructPar_sgReconstructPar_recordFields "$nFixed" ">" 6.5 "collisionRecords* fields after bin/sgReconstructPar (of 7)" || st=1
+    [ -n "$RS_CSV" ] && echo "reconstructPar_sg_recordFields,$nFixed,7,-," >> "$RS_CSV"
+    rsCompare reconstructed_t1 "$p" "$r" "$t1" 1 1e-15 || st=1
+    # 2 ranks -> serial, against the uninterrupted 2 ranks
+    rm -rf "$r"/processor*
+    rsContinue "$r" 1
+    rsCompare restart_parallelToSerial "$p" "$r" "$t2" "$tolX" "$tolXi" || st=1
+
+    # 4. serial -> decomposePar -> 2 ranks, against the uninterrupted serial
+    local s="$w/decomposed"
+    rsFork "$w/serial_pairCollision" "$s" "$t1"
+    # -copyUniform: by default decomposePar links processor*/<t>/uniform to
+    # the serial <t>/uniform (the sub-cycle memory and uniform/time live
+    # there), so the processor folders would not stand on their own
+    (cd "$s" && decomposePar -copyUniform -time "$t1" > log.decomposePar 2>&1)
+    sgCheck decomposePar_recordFields "$(rsRecordFields "$s/processor0/$t1")" ">" 6.5 \
+        "collisionRecords* fields decomposed (of 7)" || st=1
+    rm -rf "$s/$t1"     # the run must read the processor folders only
+    rsContinue "$s" 2
+    rsCompare restart_serialToParallel "$w/serial_pairCollision" "$s" "$t2" "$tolX" "$tolXi" || st=1
+
+    # Sensitivity: the serial engine restarted with every tangential history
+    # zeroed must fail the serial check
+    local z="$w/zeroedHistories"
+    rsFork "$w/serial_granularCollision" "$z" "$t1"
+    python3 - "$z/$t1/lagrangian/kinematicCloud/collisionRecordsPairData" <<'PY'
+import re, sys
+f = sys.argv[1]
+s = open(f).read()
+i = s.index("}", s.index("FoamFile")) + 1
+num = r"[-+0-9.eE]+"
+body = re.sub(r"\((%s) (%s) (%s)\)" % (num, num, num), "(0 0 0)", s[i:])
+open(f, "w").write(s[:i] + body)
+PY
+    rsRun "$z" 1 log.sprayGranuleFoam
+    if rsCompare restart_zeroedHistories "$w/serial_granularCollision" "$z" "$t2" 1e-10 1e-8 > "$w/zeroed.txt"; then
+        echo "FAIL sensitivity_zeroedHistories: a restart without the tangential histories passes the check"; st=1
+    else
+        echo "PASS sensitivity_zeroedHistories: a restart with the histories zeroed fails the check ($(grep positions "$w/zeroed.txt" | sed 's/.*: //'))"
+    fi
+
+    # 5. Killed while writing
+    rsKill "$w" "$w/serial_granularCollision" "$t2" || st=1
+    return $st
+}
+
+# rsKill WORK REFERENCE T2: kill -9 the engine run while it writes, then
+# check the previous time, the refusal, the clean-up and the restart
+rsKill() {
+    local w="$1" ref="$2" t2="$3" k="$1/killed" st=0
+    rsFork "$ref" "$k" 0
+    rm -rf "$k"/0.[0-9]* "$k"/[1-9]*
+    # every step written: more writes to hit
+    sgSet "$k" system/controlDict writeInterval 1
+    local out
+    out=$(python3 killDuringWrite.py "$k" --min-complete 2 --timeout 600)
+    echo "$out" > "$w/killed.txt"
+    get() { awk -v k="$1" '$1==k {print $2}' <<< "$out"; }
+    local killedAt prev
+    killedAt=$(get killedAt); prev=$(get previous)
+    if [ "$killedAt" = none ] || [ -z "$killedAt" ] || [ "$(get killedComplete)" = 1 ]; then
+        echo "FAIL killDuringWrite: the solver was not caught while writing ($out)"; return 1
+    fi
+    echo "PASS killDuringWrite: killed (SIGKILL) while writing $killedAt: $(get filesInKilled) files there (uniform/time written: $(get hadUniformTime)), previous complete time $prev"
+    # The previous directory holds what a complete one holds
+    local nRef nPrev
+    nRef=$(cd "$ref/$(rsTimeOfStep "$ref" 5)" && find . -type f | wc -l)
+    nPrev=$(cd "$k/$prev" && find . -type f | wc -l)
+    sgCheck killDuringWrite_previousIntact "$(( nRef - nPrev ))" "<" 0.5 "files missing in $prev against a complete time directory ($nRef)" || st=1
+    # The solver refuses the incomplete directory (startFrom latestTime)
+    (cd "$k" && timeout 120 sprayGranuleFoam > log.refused 2>&1)
+    sgExpectFatal killDuringWrite_refused "$k/log.refused" "is incomplete" "uniform/writeComplete" "sgCleanIncompleteTimes" || st=1
+    # Clean-up, then the restart from the latest complete time
+    local clean
+    clean=$("$SPRAYGRANULE_DIR"/bin/sgCleanIncompleteTimes "$k" | tail -1)
+    if [ "$clean" = "latest complete: $prev" ]; then
+        echo "PASS killDuringWrite_clean: sgCleanIncompleteTimes moved $killedAt aside, $clean"
+    else
+        echo "FAIL killDuringWrite_clean: $clean (expected $prev)"; st=1
+    fi
+    (cd "$k" && timeout 600 sprayGranuleFoam > log.sprayGranuleFoam 2>&1)
+    rsCompare restart_afterKill "$ref" "$k" "$t2" 1e-10 1e-8 || st=1
+    return $st
+}
