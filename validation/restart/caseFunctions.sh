@@ -75,12 +75,13 @@ rsLatest() {
     (cd "$d" && ls -d [0-9]* 2>/dev/null | sort -g | tail -1)
 }
 
-# rsCompare NAME A B TIME TOLX TOLXI [TIMEB]: PASS/FAIL lines for the
+# rsCompare NAME A B TIME TOLX TOLXI [TOLMISS]: PASS/FAIL lines for the
 # particle positions (max |dx|/d), the tangential histories (max |dxi| /
-# max |xi|) and the records (every one of A in B and back); a row per
-# figure in $RS_CSV when set
+# max |xi|) and the records (every one of A in B and back: fewer than
+# TOLMISS, default 0.5, missing on one side); a row per figure in $RS_CSV
+# when set
 rsCompare() {
-    local name="$1" a="$2" b="$3" t="$4" tolX="$5" tolXi="$6" tb="${7:-$4}"
+    local name="$1" a="$2" b="$3" t="$4" tolX="$5" tolXi="$6" tolMiss="${7:-0.5}" tb="$4"
     local out ok=0
     out=$(python3 compareStates.py "$a" "$b" "$t" --timeB "$tb") || { echo "FAIL $name: compareStates.py"; return 1; }
     get() { awk -v k="$1" '$1==k {print $2}' <<< "$out"; }
@@ -89,11 +90,11 @@ rsCompare() {
     n=$(( $(get nA) - $(get nB) ))
     sgCheck "${name}_positions" "$dx" "<" "$tolX" "max |dx|/d at t = $t" || ok=1
     sgCheck "${name}_tangentialHistory" "$dxi" "<" "$tolXi" "max |dxi|/max|xi| over $recs contact records" || ok=1
-    sgCheck "${name}_recordsBack" "$(( ${miss:-1} + ${n#-} ))" "<" 0.5 "records or particles missing on one side (of $recs)" || ok=1
+    sgCheck "${name}_recordsBack" "$(( ${miss:-1} + ${n#-} ))" "<" "$tolMiss" "records or particles missing on one side (of $recs)" || ok=1
     if [ -n "$RS_CSV" ]; then
         echo "${name}_positions,$dx,$tolX,d,${RS_RUNTIME:-}" >> "$RS_CSV"
         echo "${name}_tangentialHistory,$dxi,$tolXi,-,${RS_RUNTIME:-}" >> "$RS_CSV"
-        echo "${name}_recordsMissing,$miss,0,-,${RS_RUNTIME:-}" >> "$RS_CSV"
+        echo "${name}_recordsMissing,$miss,$tolMiss,-,${RS_RUNTIME:-}" >> "$RS_CSV"
         echo "${name}_contactRecords,$recs,,-,${RS_RUNTIME:-}" >> "$RS_CSV"
     fi
     return $ok
@@ -162,25 +163,34 @@ rsSuite() {
     rsTimed rsRun "$p" 2 log.sprayGranuleFoam
     rsFork "$p" "$p"_restart "$t1"
     rsTimed rsRun "$p"_restart 2 log.sprayGranuleFoam
-    rsCompare restart_parallel_pairCollision "$p" "$p"_restart "$t2" 1e-9 1e-7 || st=1
+    # Same decomposition, but the round-off of the stock path's first
+    # restarted step (README) grows faster on 2 ranks: 9.5e-8 in the
+    # histories after 25 steps
+    rsCompare restart_parallel_pairCollision "$p" "$p"_restart "$t2" 1e-9 1e-6 || st=1
 
     # Reference for the paths that change the decomposition: how far an
     # uninterrupted serial and an uninterrupted 2-rank run are apart at t2
     # (particles matched by position at step 5: the two runs number them
     # differently). A continuation on another decomposition can not be
     # closer to the other run than that; it must stay within twice of it.
-    local t0 ref refX refXi
+    local t0 ref refX refXi refMiss refRecs
     t0=$(rsTimeOfStep "$p" 5)
     ref=$(python3 compareStates.py "$w/serial_pairCollision" "$p" "$t2" --match "$t0")
     refX=$(awk '$1=="dx_over_d"{print $2}' <<< "$ref")
     refXi=$(awk '$1=="dxi_rel"{print $2}' <<< "$ref")
-    echo "INFO uninterrupted serial vs 2 ranks at t2: max |dx|/d $refX, histories $refXi"
+    refMiss=$(awk '$1=="recordsMissing"{print $2}' <<< "$ref")
+    refRecs=$(awk '$1=="recordsA"{print $2}' <<< "$ref")
+    echo "INFO uninterrupted serial vs 2 ranks at t2: max |dx|/d $refX, histories $refXi, records on one side only $refMiss of $refRecs"
     if [ -n "$RS_CSV" ]; then
         echo "uninterrupted_serialVsParallel_positions,$refX,,d," >> "$RS_CSV"
         echo "uninterrupted_serialVsParallel_tangentialHistory,$refXi,,-," >> "$RS_CSV"
+        echo "uninterrupted_serialVsParallel_recordsMissing,$refMiss,,-," >> "$RS_CSV"
     fi
-    local tolX tolXi
+    local tolX tolXi tolMiss
     tolX=$(python3 -c "print('%.3g' % (2*$refX))"); tolXi=$(python3 -c "print('%.3g' % (2*$refXi))")
+    # Records: contacts that formed or broke in one run only as the
+    # trajectories drift apart; twice the reference's count plus 1 %
+    tolMiss=$(python3 -c "print('%.3g' % (2*$refMiss + 0.01*$refRecs + 0.5))")
 
     # 3. reconstructPar: ASCII skips the records unless they are named
     local r="$w/reconstructed"
@@ -204,7 +214,7 @@ rsSuite() {
     # 2 ranks -> serial, against the uninterrupted 2 ranks
     rm -rf "$r"/processor*
     rsContinue "$r" 1
-    rsCompare restart_parallelToSerial "$p" "$r" "$t2" "$tolX" "$tolXi" || st=1
+    rsCompare restart_parallelToSerial "$p" "$r" "$t2" "$tolX" "$tolXi" "$tolMiss" || st=1
 
     # 4. serial -> decomposePar -> 2 ranks, against the uninterrupted serial
     local s="$w/decomposed"
@@ -217,7 +227,7 @@ rsSuite() {
         "collisionRecords* fields decomposed (of 7)" || st=1
     rm -rf "$s/$t1"     # the run must read the processor folders only
     rsContinue "$s" 2
-    rsCompare restart_serialToParallel "$w/serial_pairCollision" "$s" "$t2" "$tolX" "$tolXi" || st=1
+    rsCompare restart_serialToParallel "$w/serial_pairCollision" "$s" "$t2" "$tolX" "$tolXi" "$tolMiss" || st=1
 
     # Sensitivity: the serial engine restarted with every tangential history
     # zeroed must fail the serial check
@@ -233,11 +243,15 @@ body = re.sub(r"\((%s) (%s) (%s)\)" % (num, num, num), "(0 0 0)", s[i:])
 open(f, "w").write(s[:i] + body)
 PY
     rsRun "$z" 1 log.sprayGranuleFoam
-    if rsCompare restart_zeroedHistories "$w/serial_granularCollision" "$z" "$t2" 1e-10 1e-8 > "$w/zeroed.txt"; then
+    if RS_CSV= rsCompare restart_zeroedHistories "$w/serial_granularCollision" "$z" "$t2" 1e-10 1e-8 > "$w/zeroed.txt"; then
         echo "FAIL sensitivity_zeroedHistories: a restart without the tangential histories passes the check"; st=1
     else
         echo "PASS sensitivity_zeroedHistories: a restart with the histories zeroed fails the check ($(grep positions "$w/zeroed.txt" | sed 's/.*: //'))"
     fi
+    # A row without a target: this one must miss the serial tolerance
+    [ -n "$RS_CSV" ] && python3 compareStates.py "$w/serial_granularCollision" "$z" "$t2" \
+        | awk '$1=="dx_over_d"{print "sensitivity_zeroedHistories_positions," $2 ",,d,"}
+               $1=="dxi_rel"{print "sensitivity_zeroedHistories_tangentialHistory," $2 ",,-,"}' >> "$RS_CSV"
 
     # 5. Killed while writing
     rsKill "$w" "$w/serial_granularCollision" "$t2" || st=1
