@@ -57,8 +57,9 @@ PERTURB_GAMMA = 0.01
 # stock path's per-sub-cycle forces (measured 3.8e-2)
 TOL_GRANULE = 0.1
 
-# Restart: the written fields carry 8 digits
-TOL_RESTART = 1e-5
+# Restart: the written fields carry 17 digits, so the restart repeats the
+# continuous run bit for bit (with 8 digits: 1.73e-6 of max KE)
+TOL_RESTART = 1e-10
 
 D = 2e-5
 
@@ -178,7 +179,7 @@ def restart_check(out):
     """The cluster by the engine, written half-way and restarted from
     there: the histories and forces come back from the parcels' fields
     (collision records, f, torque), so the second half must repeat the
-    continuous run up to the restart files' precision (writePrecision 8)."""
+    continuous run bit for bit (writePrecision 17)."""
     src = os.path.join(out, "cluster_engine")
     d = os.path.join(out, "cluster_engine_restart")
     if os.path.exists(d):
@@ -208,7 +209,7 @@ def restart_check(out):
     dC = max(abs(a[2] - b[2]) for a, b in zip(full[50:], rest))
     ok = dKE <= TOL_RESTART and dC == 0
     print("%s restart: cluster restarted half-way repeats the continuous run"
-          " to %.3g of max KE (tolerance %g, write precision 8), contacts "
+          " to %.3g of max KE (tolerance %g, write precision 17), contacts "
           "differ by %d (tolerance 0)"
           % ("PASS" if ok else "FAIL", dKE, TOL_RESTART, dC))
     return 0 if ok else 1
