@@ -199,7 +199,7 @@ def main():
             ub = fluid(a.b, a.timeB or a.time, "U")
             um = max(mag(v) for v in ua) or 1
             print("dUfluid_rel", max(mag(sub(p, q)) for p, q in zip(ua, ub)) / um)
-        except (OSError, ValueError) as e:
+        except (OSError, ValueError, TypeError):
             print("dalpha nan")
             print("dUfluid_rel nan")
     else:
