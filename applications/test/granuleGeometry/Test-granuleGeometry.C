@@ -359,6 +359,48 @@ TEST(spherePacking, jitteredLatticeAtHighFraction)
 }
 
 
+TEST(spherePacking, bimodalMixture)
+{
+    // Radius ratio 5 (the stability suite's mixture): 10 % of the solid
+    // volume in the small size
+    packingSpec spec;
+    spec.radius = 100e-6;
+    spec.diameter = 20e-6;
+    spec.diameter2 = 4e-6;
+    spec.volumeShare2 = 0.1;
+    spec.solidFraction = 0.3;
+    pointField x;
+    scalarField d;
+    const packingStats st = packSphere(spec, x, d);
+
+    // 0.9*0.3*(200/20)^3 = 270 large, 0.1*0.3*(200/4)^3 = 3750 small
+    label n1 = 0, n2 = 0;
+    for (const scalar di : d)
+    {
+        (di == spec.diameter ? n1 : n2) += 1;
+        ASSERT_TRUE(di == spec.diameter || di == spec.diameter2);
+    }
+    EXPECT_EQ(n1, 270);
+    EXPECT_EQ(n2, 3750);
+    EXPECT_NEAR(st.solidFraction, 0.3, 1e-4);
+    EXPECT_GT(st.minGap, 0);
+    forAll(x, i)
+    {
+        ASSERT_LE(mag(x[i]), 100e-6 - 0.5*d[i] + 1e-12);
+    }
+
+    // Bad mixtures are fatal
+    spec.volumeShare2 = 1;
+    EXPECT_THROW(packSphere(spec, x, d), Foam::error);
+    spec.volumeShare2 = 0.1;
+    spec.sigmaLn = 0.2;
+    EXPECT_THROW(packSphere(spec, x, d), Foam::error);
+    spec.sigmaLn = 0;
+    spec.method = "fcc";
+    EXPECT_THROW(packSphere(spec, x, d), Foam::error);
+}
+
+
 TEST(spherePacking, badInputIsFatal)
 {
     packingSpec spec;

@@ -27,6 +27,7 @@ Usage
     granulePack -radius 250e-6 -centre '(5e-4 5e-4 5e-4)' \
         -diameter 20e-6 -fraction 0.3 [-sigma 0.2] [-seed 1] \
         [-method random] [-innerRadius 0] [-name kinematicCloudPositions]
+        [-diameter2 4e-6 -share2 0.1 [-name2 kinematicCloudPositions2]]
     \endverbatim
 
     With manualInjection, give the same diameter in its sizeDistribution
@@ -43,10 +44,54 @@ Usage
 #include "boundBox.H"
 #include "clockTime.H"
 #include "spherePacking.H"
+#include "DynamicList.H"
 
 using namespace Foam;
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+//- constant/<name> (positions) and constant/<name>Diameters
+void writePacking
+(
+    const Time& runTime,
+    const word& name,
+    pointField& positions,
+    scalarField& diameters
+)
+{
+    IOField<vector> posIO
+    (
+        IOobject
+        (
+            name,
+            runTime.constant(),
+            runTime,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        std::move(positions)
+    );
+    IOField<scalar> dIO
+    (
+        IOobject
+        (
+            name + "Diameters",
+            runTime.constant(),
+            runTime,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        std::move(diameters)
+    );
+    posIO.write();
+    dIO.write();
+
+    Info<< "Wrote " << posIO.objectPath() << nl
+        << "      " << dIO.objectPath() << nl;
+}
+
 
 int main(int argc, char *argv[])
 {
@@ -67,6 +112,18 @@ int main(int argc, char *argv[])
     argList::addOption
     (
         "sigma", "s", "Std. dev. of ln(d), log-normal sizes (default 0)"
+    );
+    argList::addOption
+    (
+        "diameter2", "d2", "Second diameter of a bimodal mixture [m]"
+    );
+    argList::addOption
+    (
+        "share2", "f", "Share of the solid volume in -diameter2 (default 0.5)"
+    );
+    argList::addOption
+    (
+        "name2", "word", "Positions file of -diameter2 (default <name>2)"
     );
     argList::addOption("innerRadius", "Ri", "Hollow core radius (default 0)");
     argList::addOption("method", "word", "random | jittered | sc | fcc (default random)");
@@ -91,11 +148,31 @@ int main(int argc, char *argv[])
     spec.solidFraction = args.getOrDefault<scalar>("fraction", 0.3);
     spec.sigmaLn = args.getOrDefault<scalar>("sigma", 0);
     spec.innerRadius = args.getOrDefault<scalar>("innerRadius", 0);
+    spec.diameter2 = args.getOrDefault<scalar>("diameter2", 0);
+    spec.volumeShare2 = args.getOrDefault<scalar>("share2", 0.5);
+    if (args.found("diameter2") && spec.diameter2 <= 0)
+    {
+        FatalErrorInFunction
+            << "-diameter2 must be > 0, got " << spec.diameter2
+            << exit(FatalError);
+    }
+    if (args.found("share2") && !args.found("diameter2"))
+    {
+        FatalErrorInFunction
+            << "-share2 without -diameter2" << exit(FatalError);
+    }
     spec.method = args.getOrDefault<word>("method", "random");
     spec.seed = args.getOrDefault<label>("seed", 1);
     spec.maxSweeps = args.getOrDefault<label>("maxSweeps", 100000);
     const word name =
         args.getOrDefault<word>("name", "kinematicCloudPositions");
+    const word name2 = args.getOrDefault<word>("name2", name + "2");
+    if (spec.diameter2 > 0 && name2 == name)
+    {
+        FatalErrorInFunction
+            << "-name2 must differ from -name (" << name << ")"
+            << exit(FatalError);
+    }
 
     if (spec.solidFraction > granuleGeometry::maxRandomFraction)
     {
@@ -153,6 +230,11 @@ int main(int argc, char *argv[])
         << spec.diameter << ", sigma(ln d) " << spec.sigmaLn
         << ", target fraction " << spec.solidFraction << ", seed "
         << spec.seed << nl;
+    if (spec.diameter2 > 0)
+    {
+        Info<< "    second diameter " << spec.diameter2 << ", share of the"
+            << " solid volume " << spec.volumeShare2 << nl;
+    }
 
     clockTime timer;
     pointField positions;
@@ -170,38 +252,45 @@ int main(int argc, char *argv[])
     // Gaps are ~1e-4 d: the default 6 digits could round them into overlaps
     IOstream::defaultPrecision(max(IOstream::defaultPrecision(), 12u));
 
-    // Both files are written only once the packing is complete
-    IOField<vector> posIO
-    (
-        IOobject
-        (
-            name,
-            runTime.constant(),
-            runTime,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
-        std::move(positions)
-    );
-    IOField<scalar> dIO
-    (
-        IOobject
-        (
-            name + "Diameters",
-            runTime.constant(),
-            runTime,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
-        std::move(diameters)
-    );
-    posIO.write();
-    dIO.write();
+    // Bimodal: the second size into its own files (one size per
+    // manualInjection model)
+    pointField positions2;
+    scalarField diameters2;
+    if (spec.diameter2 > 0)
+    {
+        DynamicList<point> x1, x2;
+        DynamicList<scalar> d1, d2;
+        forAll(positions, i)
+        {
+            // Exact: packSphere assigns one of the two values, unchanged
+            if (diameters[i] == spec.diameter2)
+            {
+                x2.append(positions[i]);
+                d2.append(diameters[i]);
+            }
+            else
+            {
+                x1.append(positions[i]);
+                d1.append(diameters[i]);
+            }
+        }
+        positions.transfer(x1);
+        diameters.transfer(d1);
+        positions2.transfer(x2);
+        diameters2.transfer(d2);
+        Info<< "    of diameter " << spec.diameter << ": "
+            << positions.size() << ", of diameter " << spec.diameter2
+            << ": " << positions2.size() << nl;
+    }
 
-    Info<< "Wrote " << posIO.objectPath() << nl
-        << "      " << dIO.objectPath() << nl << nl << "End" << nl;
+    // Every file is written only once the packing is complete
+    writePacking(runTime, name, positions, diameters);
+    if (spec.diameter2 > 0)
+    {
+        writePacking(runTime, name2, positions2, diameters2);
+    }
+
+    Info<< nl << "End" << nl;
 
     return 0;
 }

@@ -437,6 +437,13 @@ Foam::granuleGeometry::packingStats Foam::granuleGeometry::packSphere
             << exit(FatalError);
     }
 
+    if (spec.diameter2 > 0 && spec.method != "random")
+    {
+        FatalErrorInFunction
+            << "A bimodal mixture (diameter2 " << spec.diameter2 << ") needs"
+            << " method random, got " << spec.method << exit(FatalError);
+    }
+
     const scalar vRegion = 4.0/3.0*pi*(pow3(R) - pow3(Ri));
     DynamicList<point> pts;
     DynamicList<scalar> ds;
@@ -460,7 +467,39 @@ Foam::granuleGeometry::packingStats Foam::granuleGeometry::packSphere
         Random rnd(spec.seed);
         const scalar vTarget = spec.solidFraction*vRegion;
 
-        if (spec.sigmaLn <= 0)
+        if (spec.diameter2 > 0)
+        {
+            if (spec.sigmaLn > 0)
+            {
+                FatalErrorInFunction
+                    << "A bimodal mixture (diameter2 " << spec.diameter2
+                    << ") takes monodisperse sizes: sigma must be 0, got "
+                    << spec.sigmaLn << exit(FatalError);
+            }
+            if (spec.volumeShare2 <= 0 || spec.volumeShare2 >= 1)
+            {
+                FatalErrorInFunction
+                    << "0 < volumeShare2 < 1 required, got "
+                    << spec.volumeShare2 << exit(FatalError);
+            }
+            if (spec.diameter2 > R - Ri)
+            {
+                FatalErrorInFunction
+                    << "The second size (diameter2 " << spec.diameter2
+                    << ") must fit the region of thickness " << R - Ri
+                    << exit(FatalError);
+            }
+            const scalar vp1 = pi/6*pow3(spec.diameter);
+            const scalar vp2 = pi/6*pow3(spec.diameter2);
+            const label n1 = label((1 - spec.volumeShare2)*vTarget/vp1 + 0.5);
+            const label n2 = label(spec.volumeShare2*vTarget/vp2 + 0.5);
+            ds.setSize(n1 + n2, spec.diameter);
+            for (label i = n1; i < n1 + n2; ++i)
+            {
+                ds[i] = spec.diameter2;
+            }
+        }
+        else if (spec.sigmaLn <= 0)
         {
             const scalar vp = pi/6*pow3(spec.diameter);
             ds.setSize(label(vTarget/vp + 0.5), spec.diameter);
@@ -521,6 +560,7 @@ Foam::granuleGeometry::packingStats Foam::granuleGeometry::packSphere
     }
     else if (spec.method == "jittered")
     {
+
         if (spec.solidFraction <= 0 || spec.solidFraction > maxRandomFraction)
         {
             FatalErrorInFunction

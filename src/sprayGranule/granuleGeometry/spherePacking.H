@@ -28,6 +28,9 @@ Description
         the end). The result depends only on the seed (OpenFOAM's Random).
         Reaches 0.55 in ~250 sweeps at any N (100k particles: ~20 s) but
         0.6 needs ~600 sweeps at 10k and more at larger N.
+        Bimodal (diameter2 > 0): round((1 - volumeShare2) V/v1) particles of
+        diameter and round(volumeShare2 V/v2) of diameter2, V the target
+        solid volume, relaxed together the same way.
     jittered
         Monodisperse only, fast at any N and fraction: the widest FCC
         lattice that holds N points in the region, a seeded random subset
@@ -78,6 +81,13 @@ struct packingSpec
     //- Standard deviation of ln(d) (0: monodisperse); log-normal sizes are
     //  clipped to exp(+-3 sigma) about the median [-]
     scalar sigmaLn = 0;
+
+    //- Diameter of the second size of a bimodal mixture (0: none; random
+    //  method, monodisperse first size only) [m]
+    scalar diameter2 = 0;
+
+    //- Share of the solid volume in the second size, in (0, 1) [-]
+    scalar volumeShare2 = 0.5;
 
     //- random, jittered, sc or fcc
     word method = "random";
