@@ -128,6 +128,7 @@ int main(int argc, char *argv[])
 
         #include "evaporationReport.H"
         #include "momentumReport.H"
+        #include "checkStability.H"
 
         runTime.write();
 
