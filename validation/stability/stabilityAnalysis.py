@@ -167,7 +167,8 @@ def parse(log):
                     in_fatal = False
                 elif line.strip():
                     fatal.append(line.strip())
-    out["fatal"] = " ".join(fatal)
+    # the case's own paths say nothing in a table
+    out["fatal"] = re.sub(r'"?/\S*/(run[^/]*)/[^/ ]+/', "", " ".join(fatal))
     return out
 
 
@@ -260,6 +261,22 @@ def main():
                 vals.append('"%s"' % str(v).replace('"', "'") if c == "why" else
                             ("%.6g" % v if isinstance(v, float) else str(v)))
             f.write("stable_%s,%d,1,-,%.1f,%s\n" % (r["case"], 1 if ok else 0, r.get("runtime_s", 0), ",".join(vals)))
+    # the README's table
+    with open(os.path.splitext(out)[0] + ".md", "w") as f:
+        f.write("| row | verdict | N | steps | t_end [ms] | CFD dt [s] min / median / max | DEM step [s] min / max "
+                "| parcels (injected) | alpha min / max-1 | bookkeeping | KE max [J] | KE bound [J] | KE/bound "
+                "| v max [m/s] | overlap max [r] | run time [s] | why |\n")
+        f.write("|" + "---|" * 17 + "\n")
+        for r in results:
+            if "KEmax" not in r:
+                f.write("| %s | FAIL |" % r["case"] + " |" * 14 + " %s |\n" % r["why"])
+                continue
+            f.write("| %s | %s | %d | %d | %.3f | %.2g / %.2g / %.2g | %.2g / %.2g | %d..%d (%d) | %.1e / %.1e "
+                    "| %.1e | %.2e | %.2e | %.3g | %.2f | %.3f | %.0f | %s |\n" % (
+                        r["case"], r["verdict"], r["N"], r["steps"], r["endTime"] * 1e3, r["dtMin"], r["dtMedian"],
+                        r["dtMax"], r["demStepMin"], r["demStepMax"], r["nMin"], r["nMax"], r["injected"],
+                        r["alphaMin"], r["alphaMax"] - 1, r["balanceMax"], r["KEmax"], r["KEbound"], r["KEratio"],
+                        r["speedMax"], r["overlapMax"], r["runtime_s"], r["why"][:400]))
     for r in results:
         if r["verdict"] == "FAIL":
             print("FAIL stable_%s: %s" % (r["case"], r["why"]))
