@@ -2,6 +2,7 @@
 """Processor crossings of the parcels of a decomposed case.
 
     crossings.py CASEDIR   prints: writes, parcels, crossings, parcelsThatCrossed, nMin, nMax
+                           and writes CASEDIR/crossings.csv (time, cumulative crossings)
 
 A parcel is identified by (origProcId, origId); at every written time the
 processor that holds it is compared with the one at the previous write.
@@ -50,6 +51,7 @@ def main(case):
     crossings = 0
     crossed = set()
     counts = []
+    series = []
     for t in times:
         where = {}
         for p in procs:
@@ -68,6 +70,11 @@ def main(case):
                 crossings += 1
                 crossed.add(k)
         prev = where
+        series.append((float(t), crossings))
+    with open(os.path.join(case, "crossings.csv"), "w") as f:
+        f.write("t,crossings\n")
+        for t, n in series:
+            f.write("%g,%d\n" % (t, n))
     print("writes", len(times))
     print("parcels", counts[-1] if counts else 0)
     print("crossings", crossings)
