@@ -293,10 +293,11 @@ def main():
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         fig, ax = plt.subplots(figsize=(8, 5))
-        for r in results:
+        for i, r in enumerate(results):
             if "_ke" in r and r["_ke"][0]:
                 t, ke = r["_ke"]
-                ax.semilogy([x * 1e3 for x in t], [max(k / r["KEbound"], 1e-12) for k in ke], label=r["case"])
+                ax.semilogy([x * 1e3 for x in t], [max(k / r["KEbound"], 1e-12) for k in ke], label=r["case"],
+                            ls=("-", "--", ":")[(i // 10) % 3])
         ax.axhline(1, color="k", ls="--", lw=1)
         ax.set_xlabel("t [ms]")
         ax.set_ylabel("particle kinetic energy / bound")
