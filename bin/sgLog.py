@@ -2,7 +2,8 @@
 """Read a sprayGranuleFoam log into columns (no OpenFOAM needed).
 
 Per time step: t, dt, liquid volume V, evaporated this step and in total,
-balance error, min/max alpha, and (if a cloud is present) the parcel count.
+balance error, min/max alpha, and (if a cloud is present) the parcel count,
+their total mass and the wall and CPU time of the cloud so far.
 
     python3 bin/sgLog.py log.sprayGranuleFoam > history.csv
 """
@@ -37,6 +38,14 @@ def read(path):
                 m = re.search(r": (\d+) parcels", line)
                 if m:
                     cur["nParcels"] = int(m.group(1))
+                m = re.search(r"parcels, mass " + NUM + " kg", line)
+                if m:
+                    cur["mass"] = float(m.group(1))
+            elif line.startswith("Cloud wall time "):
+                w = line.split()
+                cur["cloudWall"] = float(w[3])
+                if len(w) > 7 and w[5] == "CPU":
+                    cur["cloudCpu"] = float(w[7])
             elif line.startswith("ExecutionTime"):
                 cur["cpu"] = float(line.split()[2])
     if "t" in cur and "V" in cur:
@@ -52,7 +61,7 @@ def initial_volume(rows):
 
 if __name__ == "__main__":
     rows = read(sys.argv[1])
-    keys = ["t", "dt", "V", "dV", "Vevap", "balance", "alphaMin", "alphaMax", "nParcels", "cpu"]
+    keys = ["t", "dt", "V", "dV", "Vevap", "balance", "alphaMin", "alphaMax", "nParcels", "mass", "cloudWall", "cloudCpu", "cpu"]
     print(",".join(keys))
     for r in rows:
         print(",".join(str(r.get(k, "")) for k in keys))

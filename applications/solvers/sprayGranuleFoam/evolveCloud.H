@@ -4,14 +4,30 @@ if (cloudPtr.valid())
 {
     sprayGranuleCloud& cloud = cloudPtr();
 
+    // Wall-clock time of the cloud and its coupling since the start (with
+    // the engine's own DEM time printed at the end, the run's split into
+    // fluid, DEM and coupling)
+    static scalar cloudWallTime = 0;
+    static scalar cloudCpuTime = 0;
+    const auto cloudStart = std::chrono::steady_clock::now();
+    const std::clock_t cloudCpuStart = std::clock();
+
     // Parcels carry the liquid fraction at their position: every contact
     // (effective cohesion, eqs. 15-16), also across processors, reads it
     setParcelAlpha(cloud, alpha1);
 
     cloud.evolve();
 
+    // Count and mass over all processors: none may be lost or duplicated
+    scalar cloudMass = 0;
+    for (const sprayGranuleCloud::parcelType& p : cloud)
+    {
+        cloudMass += p.nParticle()*p.mass();
+    }
     Info<< "Cloud " << cloud.name() << ": " << returnReduce(cloud.size(), sumOp<label>())
-        << " parcels" << endl;
+        << " parcels, mass " << setprecision(15)
+        << returnReduce(cloudMass, sumOp<scalar>())
+        << setprecision(IOstream::defaultPrecision()) << " kg" << endl;
 
     // The particles' impulse on the carrier, UTrans/(V dt), as the force
     // density cloudForce (it also enters the face fluxes of pEqn.H, like
@@ -50,4 +66,14 @@ if (cloudPtr.valid())
         cloudForce.primitiveFieldRef() = Zero;
         cloudForce.correctBoundaryConditions();
     }
+
+    cloudWallTime +=
+        std::chrono::duration<scalar>
+        (
+            std::chrono::steady_clock::now() - cloudStart
+        ).count();
+    cloudCpuTime += scalar(std::clock() - cloudCpuStart)/CLOCKS_PER_SEC;
+    Info<< "Cloud wall time " << cloudWallTime << " s, CPU time "
+        << cloudCpuTime << " s (evolve and coupling, since the start)"
+        << endl;
 }

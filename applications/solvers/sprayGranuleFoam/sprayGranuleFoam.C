@@ -38,6 +38,8 @@ Description
 #include "evaporationModel.H"
 #include "interfaceCurvature.H"
 #include "massWeightedSpread.H"
+#include <chrono>
+#include <ctime>
 #include "correctCloudDrag.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

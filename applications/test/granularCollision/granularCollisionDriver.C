@@ -20,21 +20,27 @@ Description
             contacts <pairs touching> xMean <mean position x y z [m]>
             evolve <wall-clock time in evolve() so far [s]>
             evolveCpu <CPU time of the process in evolve() so far [s]>
+            cpuSum <the same summed over the processors [s]>
+            mass <total mass of the parcels [kg]>
+    (all summed over the processors, the times the largest of them)
     (the CPU time is the fair measure on a shared machine).
     (contacts: pairs with a collision record, i.e. touching at the last
     evaluation, as PairCollision and granularCollision both leave them) and
-    at the end the wall-clock time spent in evolve().
+    at the end the wall-clock time spent in evolve() and the peak resident
+    memory (VmHWM) summed over the processors.
 
 Usage
     \verbatim
-    granularCollisionDriver [-case dir]
+    granularCollisionDriver [-case dir] [-parallel]
     \endverbatim
 
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
 #include "sprayGranuleCloud.H"
+#include "IFstream.H"
 #include <chrono>
+#include <string>
 #include <ctime>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -113,29 +119,63 @@ int main(int argc, char *argv[])
             ).count();
 
         scalar KE = 0;
+        scalar mass = 0;
         vector xSum(Zero);
         label nRecords = 0;
         for (const sprayGranuleCloud::parcelType& p : cloud)
         {
             KE += 0.5*p.mass()*magSqr(p.U());
+            mass += p.nParticle()*p.mass();
             xSum += p.position();
             nRecords += p.collisionRecords().pairRecords().size();
         }
 
-        // Enough digits to compare two paths step by step
+        // Over all processors: a pair across two has a record on each
+        // side, as a pair on one
+        label nParcels = cloud.size();
+        reduce(nParcels, sumOp<label>());
+        reduce(KE, sumOp<scalar>());
+        reduce(mass, sumOp<scalar>());
+        reduce(xSum, sumOp<vector>());
+        reduce(nRecords, sumOp<label>());
+        const scalar evolveMax = returnReduce(evolveTime, maxOp<scalar>());
+        const scalar cpuMax = returnReduce(evolveCpu, maxOp<scalar>());
+        const scalar cpuSum = returnReduce(evolveCpu, sumOp<scalar>());
+
+        // Enough digits to compare two paths step by step; the times are
+        // the largest over the processors, cpuSum their sum
         Info<< setprecision(12) << "DEM t " << runTime.value()
-            << " parcels " << cloud.size()
+            << " parcels " << nParcels
             << " KE " << KE
             << " contacts " << nRecords/2
-            << " xMean " << xSum.x()/max(cloud.size(), 1)
-            << ' ' << xSum.y()/max(cloud.size(), 1)
-            << ' ' << xSum.z()/max(cloud.size(), 1)
-            << " evolve " << evolveTime
-            << " evolveCpu " << evolveCpu
+            << " xMean " << xSum.x()/max(nParcels, 1)
+            << ' ' << xSum.y()/max(nParcels, 1)
+            << ' ' << xSum.z()/max(nParcels, 1)
+            << " evolve " << evolveMax
+            << " evolveCpu " << cpuMax
+            << " cpuSum " << cpuSum
+            << " mass " << mass
             << setprecision(IOstream::defaultPrecision()) << endl;
 
         runTime.write();
     }
+
+    // Peak resident memory of every processor (VmHWM, kB)
+    label hwm = 0;
+    {
+        IFstream status("/proc/self/status");
+        string line;
+        while (status.good() && status.getLine(line))
+        {
+            if (line.find("VmHWM:") == 0)
+            {
+                hwm = std::stol(line.substr(6));
+            }
+        }
+    }
+    const label hwmSum = returnReduce(hwm, sumOp<label>());
+    Info<< "VmHWM " << hwmSum << " kB over " << Pstream::nProcs()
+        << " processors" << nl;
 
     Info<< "evolveTime " << evolveTime << " s" << nl
         << "ExecutionTime " << runTime.elapsedCpuTime() << " s" << nl

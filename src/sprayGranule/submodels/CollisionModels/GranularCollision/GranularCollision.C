@@ -11,27 +11,17 @@
 #include "checkedRead.H"
 #include "wallPolyPatch.H"
 #include "boundBox.H"
+#include "processorPolyPatch.H"
+#include "PstreamBuffers.H"
+#include "IDLList.H"
 #include "CapillaryForce.H"
 #include "capillaryForce.H"
 #include <chrono>
+#include <ctime>
+#include <type_traits>
+#include <unordered_set>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-template<class CloudType>
-void Foam::GranularCollision<CloudType>::checkSerial() const
-{
-    if (Pstream::parRun())
-    {
-        FatalErrorInFunction
-            << "collisionModel " << typeName << " runs in serial only: it"
-            << " has no halo exchange of particles near processor"
-            << " boundaries yet." << nl
-            << "    In parallel runs use collisionModel pairCollision with"
-            << " pairModel granularContact (the same contact law)."
-            << exit(FatalError);
-    }
-}
-
 
 template<class CloudType>
 bool Foam::GranularCollision<CloudType>::readCapillaryUpdate
@@ -124,6 +114,505 @@ Foam::GranularCollision<CloudType>::capillaryChange(const label i) const
 
 
 template<class CloudType>
+void Foam::GranularCollision<CloudType>::exchangeStartStates
+(
+    const CloudType& cloud
+) const
+{
+    // The states go as bytes: a member that owns memory (a List, a word)
+    // would not survive that, so refuse to compile rather than send
+    // garbage (OpenFOAM's vector is plain data but declares its copy
+    // constructor, so std::is_trivially_copyable is false for it)
+    static_assert
+    (
+        std::is_trivially_destructible<startState>::value
+     && std::is_standard_layout<startState>::value,
+        "startState is sent between processors as bytes: plain data only"
+    );
+
+    std::unordered_set<std::uint64_t> here;
+    here.reserve(cloud.size());
+    for (const parcelType& p : cloud)
+    {
+        here.insert(key(p.origProc(), p.origId()));
+    }
+
+    // The parcels that left during tracking: few, and mostly to a
+    // neighbour, but a fast one may pass a processor: tell every one
+    DynamicList<std::uint64_t> keys;
+    DynamicList<startState> states;
+    for (const auto& ks : start_)
+    {
+        if (!here.count(ks.first))
+        {
+            keys.append(ks.first);
+            states.append(ks.second);
+        }
+    }
+
+    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+    for (label proci = 0; proci < Pstream::nProcs(); ++proci)
+    {
+        if (proci == Pstream::myProcNo())
+        {
+            continue;
+        }
+        UOPstream str(proci, pBufs);
+        str << keys.size();
+        if (keys.size())
+        {
+            str.write
+            (
+                reinterpret_cast<const char*>(keys.cdata()),
+                keys.size()*sizeof(std::uint64_t)
+            );
+            str.write
+            (
+                reinterpret_cast<const char*>(states.cdata()),
+                states.size()*sizeof(startState)
+            );
+        }
+    }
+    pBufs.finishedSends();
+
+    for (label proci = 0; proci < Pstream::nProcs(); ++proci)
+    {
+        if (proci == Pstream::myProcNo())
+        {
+            continue;
+        }
+        UIPstream str(proci, pBufs);
+        label m = 0;
+        str >> m;
+        if (m)
+        {
+            List<std::uint64_t> k(m);
+            List<startState> st(m);
+            str.read(reinterpret_cast<char*>(k.data()), m*sizeof(k[0]));
+            str.read(reinterpret_cast<char*>(st.data()), m*sizeof(st[0]));
+            forAll(k, i)
+            {
+                if (here.count(k[i]))
+                {
+                    start_[k[i]] = st[i];
+                }
+            }
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::GranularCollision<CloudType>::selectHalos()
+{
+    const label n = nOwn_;
+    const label nProcs = Pstream::nProcs();
+    const label me = Pstream::myProcNo();
+
+    // The halo indices change: keep the histories of the current own-halo
+    // pairs by identity (with I = the own particle)
+    for (label i = 0; i + 1 < haloFirst_.size(); ++i)
+    {
+        for (label k = haloFirst_[i]; k < haloFirst_[i+1]; ++k)
+        {
+            if (magSqr(haloXi_[k]) > 0)
+            {
+                const label j = haloNbr_[k];
+                pendingHaloXi_[haloPair{i, id_[j]}] =
+                    id_[j] < id_[i] ? -haloXi_[k] : haloXi_[k];
+            }
+        }
+    }
+    haloFirst_.clear();
+    haloNbr_.clear();
+    haloXi_.clear();
+
+    // The boxes of every processor's own DEM positions (not of its mesh:
+    // within a fluid step particles leave their processor's cells)
+    List<boundBox> bbs(nProcs, boundBox::invertedBox);
+    for (label i = 0; i < n; ++i)
+    {
+        bbs[me].add(x_[i]);
+    }
+    Pstream::gatherList(bbs);
+    Pstream::scatterList(bbs);
+
+    haloSend_.setSize(nProcs);
+    haloRecvStart_.setSize(nProcs);
+    haloRecvSize_.setSize(nProcs);
+    haloSendBuf_.setSize(nProcs);
+    haloRecvBuf_.setSize(nProcs);
+    haloRecvStart_ = 0;
+    haloRecvSize_ = 0;
+
+    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+    for (label proci = 0; proci < nProcs; ++proci)
+    {
+        haloSend_[proci].clear();
+        if (proci == me)
+        {
+            continue;
+        }
+
+        const boundBox& bb = bbs[proci];
+        if (bb.valid())
+        {
+            for (label i = 0; i < n; ++i)
+            {
+                // Distance to the box; a partner of i there is at least
+                // that far, and a pair of the list closer than
+                // r_i + r_j + skin
+                const vector dMin(bb.min() - x_[i]);
+                const vector dMax(x_[i] - bb.max());
+                const vector d
+                (
+                    max(scalar(0), max(dMin.x(), dMax.x())),
+                    max(scalar(0), max(dMin.y(), dMax.y())),
+                    max(scalar(0), max(dMin.z(), dMax.z()))
+                );
+                const scalar cut = r_[i] + rMaxAll_ + skin_;
+                if (magSqr(d) < cut*cut)
+                {
+                    haloSend_[proci].append(i);
+                }
+            }
+        }
+
+        const DynamicList<label>& send = haloSend_[proci];
+        List<haloParticle> buf(send.size());
+        forAll(send, k)
+        {
+            const label i = send[k];
+            buf[k] =
+                haloParticle
+                {
+                    id_[i], x_[i], v_[i], w_[i],
+                    r_[i], invM_[i], invI_[i], alpha_[i]
+                };
+        }
+        // The rebuild flag, then x, v, w of each halo (updateHalos)
+        haloSendBuf_[proci].setSize(3*send.size() + 1);
+
+        UOPstream str(proci, pBufs);
+        str << buf.size();
+        if (buf.size())
+        {
+            str.write
+            (
+                reinterpret_cast<const char*>(buf.cdata()),
+                buf.size()*sizeof(haloParticle)
+            );
+        }
+    }
+    pBufs.finishedSends();
+
+    x_.setSize(n);
+    v_.setSize(n);
+    w_.setSize(n);
+    r_.setSize(n);
+    invM_.setSize(n);
+    invI_.setSize(n);
+    alpha_.setSize(n);
+    id_.setSize(n);
+
+    for (label proci = 0; proci < nProcs; ++proci)
+    {
+        if (proci == me)
+        {
+            continue;
+        }
+        UIPstream str(proci, pBufs);
+        label m = 0;
+        str >> m;
+        haloRecvStart_[proci] = x_.size();
+        haloRecvSize_[proci] = m;
+        haloRecvBuf_[proci].setSize(3*m + 1);
+        if (m)
+        {
+            List<haloParticle> buf(m);
+            str.read
+            (
+                reinterpret_cast<char*>(buf.data()),
+                buf.size()*sizeof(haloParticle)
+            );
+            for (const haloParticle& h : buf)
+            {
+                id_.append(h.id);
+                x_.append(h.x);
+                v_.append(h.v);
+                w_.append(h.w);
+                r_.append(h.r);
+                invM_.append(h.invM);
+                invI_.append(h.invI);
+                alpha_.append(h.alpha);
+            }
+        }
+    }
+}
+
+
+template<class CloudType>
+bool Foam::GranularCollision<CloudType>::updateHalos(const bool rebuild)
+{
+    // The sizes are known from the last selection: raw non-blocking
+    // messages, no size exchange. Every processor sends to every other
+    // one (an empty halo still carries the flag), so the one exchange is
+    // also the reduction of the rebuild flags: one synchronisation per
+    // sub-step (the processors are few here)
+    const label nProcs = Pstream::nProcs();
+    const label me = Pstream::myProcNo();
+    const label start = UPstream::nRequests();
+
+    for (label proci = 0; proci < nProcs; ++proci)
+    {
+        if (proci != me)
+        {
+            UIPstream::read
+            (
+                Pstream::commsTypes::nonBlocking,
+                proci,
+                reinterpret_cast<char*>(haloRecvBuf_[proci].data()),
+                haloRecvBuf_[proci].byteSize()
+            );
+        }
+    }
+
+    for (label proci = 0; proci < nProcs; ++proci)
+    {
+        if (proci == me)
+        {
+            continue;
+        }
+        const DynamicList<label>& send = haloSend_[proci];
+        List<vector>& buf = haloSendBuf_[proci];
+        buf[0] = vector(rebuild ? 1 : 0, 0, 0);
+        forAll(send, k)
+        {
+            const label i = send[k];
+            buf[3*k + 1] = x_[i];
+            buf[3*k + 2] = v_[i];
+            buf[3*k + 3] = w_[i];
+        }
+        UOPstream::write
+        (
+            Pstream::commsTypes::nonBlocking,
+            proci,
+            reinterpret_cast<const char*>(buf.cdata()),
+            buf.byteSize()
+        );
+    }
+
+    UPstream::waitRequests(start);
+
+    bool any = rebuild;
+    for (label proci = 0; proci < nProcs; ++proci)
+    {
+        if (proci == me)
+        {
+            continue;
+        }
+        const List<vector>& buf = haloRecvBuf_[proci];
+        any = any || buf[0].x() > 0.5;
+        const label j0 = haloRecvStart_[proci];
+        for (label k = 0; k < haloRecvSize_[proci]; ++k)
+        {
+            x_[j0 + k] = buf[3*k + 1];
+            v_[j0 + k] = buf[3*k + 2];
+            w_[j0 + k] = buf[3*k + 3];
+        }
+    }
+
+    return any;
+}
+
+
+template<class CloudType>
+void Foam::GranularCollision<CloudType>::transferParcels
+(
+    DynamicList<parcelType*>& parcels,
+    DynamicList<vector>& remaining,
+    DynamicList<vector>& J,
+    const bool coupled,
+    label& nStopped
+)
+{
+    // As Cloud::move's transfer, for the short move to the DEM position
+    CloudType& cloud = this->owner();
+    const polyMesh& mesh = cloud.pMesh();
+    const polyBoundaryMesh& pbm = mesh.boundaryMesh();
+    const labelList& procPatches = mesh.globalData().processorPatches();
+    const labelList& procPatchNeighbours =
+        mesh.globalData().processorPatchNeighbours();
+    const label nProcs = Pstream::nProcs();
+
+    typename parcelType::trackingData td(cloud);
+    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+
+    while (true)
+    {
+        List<IDLList<parcelType>> sendParcels(nProcs);
+        List<DynamicList<label>> sendPatch(nProcs);
+        List<DynamicList<vector>> sendRemaining(nProcs);
+        List<DynamicList<vector>> sendJ(nProcs);
+
+        forAll(parcels, k)
+        {
+            parcelType& p = *parcels[k];
+            const label patchi = p.patch();
+            const label proci =
+                refCast<const processorPolyPatch>(pbm[patchi]).neighbProcNo();
+
+            sendPatch[proci].append(procPatchNeighbours[patchi]);
+            sendRemaining[proci].append(remaining[k]);
+            sendJ[proci].append(J[k]);
+            p.prepareForParallelTransfer();
+            sendParcels[proci].append(cloud.remove(&p));
+        }
+        parcels.clear();
+        remaining.clear();
+        J.clear();
+
+        pBufs.clear();
+        forAll(sendParcels, proci)
+        {
+            if (sendParcels[proci].size())
+            {
+                UOPstream str(proci, pBufs);
+                str << sendPatch[proci] << sendRemaining[proci]
+                    << sendJ[proci] << sendParcels[proci];
+            }
+        }
+
+        labelList allNTrans(nProcs);
+        pBufs.finishedSends(allNTrans);
+
+        bool transferred = false;
+        for (const label nb : allNTrans)
+        {
+            if (nb)
+            {
+                transferred = true;
+                break;
+            }
+        }
+        reduce(transferred, orOp<bool>());
+        if (!transferred)
+        {
+            break;
+        }
+
+        forAll(allNTrans, proci)
+        {
+            if (!allNTrans[proci])
+            {
+                continue;
+            }
+            UIPstream str(proci, pBufs);
+            const labelList patchIndex(str);
+            const List<vector> rem(str);
+            const List<vector> Jr(str);
+            IDLList<parcelType> newParcels
+            (
+                str,
+                typename parcelType::iNew(mesh)
+            );
+
+            label k = 0;
+            for (parcelType& newp : newParcels)
+            {
+                newp.correctAfterParallelTransfer
+                (
+                    procPatches[patchIndex[k]],
+                    td
+                );
+                parcelType* pPtr = newParcels.remove(&newp);
+                cloud.addParticle(pPtr);
+
+                const scalar f = pPtr->track(rem[k], 0);
+                if
+                (
+                    pPtr->onBoundaryFace()
+                 && isA<processorPolyPatch>(pbm[pPtr->patch()])
+                 && f > 0
+                )
+                {
+                    parcels.append(pPtr);
+                    remaining.append(f*rem[k]);
+                    J.append(Jr[k]);
+                }
+                else
+                {
+                    if (pPtr->onBoundaryFace() && f > 0)
+                    {
+                        ++nStopped;
+                    }
+                    if (coupled)
+                    {
+                        cloud.UTrans()[pPtr->cell()] -=
+                            pPtr->nParticle()*Jr[k];
+                    }
+                }
+                ++k;
+            }
+        }
+    }
+}
+
+
+template<class CloudType>
+inline bool Foam::GranularCollision<CloudType>::pairContact
+(
+    const label I,
+    const label J,
+    contactLaws::contactParameters& par,
+    const scalar dt,
+    vector& xi,
+    scalar& vn2Max,
+    contactLaws::contactGeometry& g,
+    contactLaws::contactForce& cf
+) const
+{
+    const scalar rSum = r_[I] + r_[J];
+
+    // Cheap reject before the full geometry
+    const vector dx(x_[I] - x_[J]);
+    const scalar d2 = magSqr(dx);
+    if (d2 >= rSum*rSum)
+    {
+        // The law clears the history of a pair apart
+        xi = Zero;
+
+        if (adaptive_)
+        {
+            // Approach speed of a near pair, squared, no root
+            const scalar dv = (v_[I] - v_[J]) & dx;
+            if (dv < 0)
+            {
+                vn2Max = max(vn2Max, dv*dv/d2);
+            }
+        }
+        return false;
+    }
+
+    g = contactLaws::makeContactGeometry
+    (
+        x_[I], x_[J], r_[I], r_[J], v_[I], v_[J], w_[I], w_[J]
+    );
+
+    // The cohesion depends on the pair's alpha (eqs. 15-16, the same pure
+    // function as granularContactCoeffs::parameters)
+    par.omega = contactLaws::effectiveCohesion
+    (
+        alpha_[I], alpha_[J], coeffs_.omegaWet(), coeffs_.omegaDry()
+    );
+
+    cf = contactLaws::granularContact(g, par, dt, xi);
+
+    return true;
+}
+
+
+template<class CloudType>
 void Foam::GranularCollision<CloudType>::setWalls(const dictionary& dict)
 {
     const word walls(dict.lookupOrDefault<word>("walls", "none"));
@@ -149,6 +638,9 @@ void Foam::GranularCollision<CloudType>::setWalls(const dictionary& dict)
     );
 
     const polyBoundaryMesh& pbm = this->owner().mesh().boundaryMesh();
+
+    // The mesh's bounds are those of the whole domain (reduced): the same
+    // tolerance on every processor
     const scalar tol = 1e-9*this->owner().mesh().bounds().mag();
 
     // Every distinct (normal, offset) of the wall faces is one plane, so a
@@ -156,6 +648,42 @@ void Foam::GranularCollision<CloudType>::setWalls(const dictionary& dict)
     // are exact for a convex domain of flat walls only; a curved wall would
     // give one plane per face and is refused.
     const label maxPlanes = 64;
+
+    // Planes of this processor's wall faces, then of all processors in
+    // processor order (a processor need not hold a face of every wall)
+    DynamicList<point> planePoint;
+    DynamicList<vector> planeNormal;
+    DynamicList<word> planePatch;
+
+    auto addPlane = [&](const point& cf, const vector& nf, const word& name)
+    {
+        forAll(wallNormal_, wi)
+        {
+            if
+            (
+                (nf & wallNormal_[wi]) > 1 - 1e-8
+             && mag((cf - wallPoint_[wi]) & wallNormal_[wi]) < tol
+            )
+            {
+                return false;
+            }
+        }
+        wallPoint_.append(cf);
+        wallNormal_.append(nf);
+        planePatch.append(name);
+
+        if (wallNormal_.size() > maxPlanes)
+        {
+            FatalIOErrorInFunction(dict)
+                << "walls planes: the wall patches have more than "
+                << maxPlanes << " distinct planes (patch " << name
+                << " is curved?)." << nl
+                << "    The engine treats walls as infinite planes of a"
+                << " convex domain: use walls none, or pairCollision"
+                << " with a wall model." << exit(FatalIOError);
+        }
+        return true;
+    };
 
     forAll(pbm, patchi)
     {
@@ -176,40 +704,47 @@ void Foam::GranularCollision<CloudType>::setWalls(const dictionary& dict)
             );
             const point& cf = pp.faceCentres()[facei];
 
-            bool found = false;
-            forAll(wallNormal_, wi)
+            addPlane(cf, nf, pp.name());
+        }
+    }
+
+    if (Pstream::parRun())
+    {
+        List<List<point>> allPoint(Pstream::nProcs());
+        List<List<vector>> allNormal(Pstream::nProcs());
+        List<wordList> allPatch(Pstream::nProcs());
+        allPoint[Pstream::myProcNo()] = wallPoint_;
+        allNormal[Pstream::myProcNo()] = wallNormal_;
+        allPatch[Pstream::myProcNo()] = planePatch;
+        Pstream::gatherList(allPoint);
+        Pstream::scatterList(allPoint);
+        Pstream::gatherList(allNormal);
+        Pstream::scatterList(allNormal);
+        Pstream::gatherList(allPatch);
+        Pstream::scatterList(allPatch);
+
+        wallPoint_.clear();
+        wallNormal_.clear();
+        planePatch.clear();
+        forAll(allPoint, proci)
+        {
+            forAll(allPoint[proci], k)
             {
-                if
+                addPlane
                 (
-                    (nf & wallNormal_[wi]) > 1 - 1e-8
-                 && mag((cf - wallPoint_[wi]) & wallNormal_[wi]) < tol
-                )
-                {
-                    found = true;
-                    break;
-                }
-            }
-
-            if (!found)
-            {
-                wallPoint_.append(cf);
-                wallNormal_.append(nf);
-
-                Info<< typeName << ": wall plane of patch " << pp.name()
-                    << " through " << cf << ", normal " << nf << endl;
-            }
-
-            if (wallNormal_.size() > maxPlanes)
-            {
-                FatalIOErrorInFunction(dict)
-                    << "walls planes: the wall patches have more than "
-                    << maxPlanes << " distinct planes (patch " << pp.name()
-                    << " is curved?)." << nl
-                    << "    The engine treats walls as infinite planes of a"
-                    << " convex domain: use walls none, or pairCollision"
-                    << " with a wall model." << exit(FatalIOError);
+                    allPoint[proci][k],
+                    allNormal[proci][k],
+                    allPatch[proci][k]
+                );
             }
         }
+    }
+
+    forAll(wallNormal_, wi)
+    {
+        Info<< typeName << ": wall plane of patch " << planePatch[wi]
+            << " through " << wallPoint_[wi] << ", normal "
+            << wallNormal_[wi] << endl;
     }
 }
 
@@ -217,7 +752,9 @@ void Foam::GranularCollision<CloudType>::setWalls(const dictionary& dict)
 template<class CloudType>
 void Foam::GranularCollision<CloudType>::buildList()
 {
-    const label n = x_.size();
+    // Own particles 0 .. n-1, halos n .. nTot-1 (selectHalos)
+    const label n = nOwn_;
+    const label nTot = x_.size();
 
     // Histories of the touching pairs of the old list (indices are stable
     // within a fluid step), and those waiting from the parcels' records
@@ -234,10 +771,18 @@ void Foam::GranularCollision<CloudType>::buildList()
         }
     }
 
+    // Those of the own-halo pairs, by identity (selectHalos keeps them)
+    haloXiMap oldHaloXi;
+    oldHaloXi.swap(pendingHaloXi_);
+
     first_.setSize(n + 1);
     first_[0] = 0;
     nbr_.clear();
     xi_.clear();
+    haloFirst_.setSize(n + 1);
+    haloFirst_[0] = 0;
+    haloNbr_.clear();
+    haloXi_.clear();
     xBuild_ = x_;
     ++nBuilds_;
 
@@ -261,7 +806,7 @@ void Foam::GranularCollision<CloudType>::buildList()
 
     scalar rMax = 0;
     boundBox bb(x_[0], x_[0]);
-    for (label i = 0; i < n; ++i)
+    for (label i = 0; i < nTot; ++i)
     {
         rMax = max(rMax, r_[i]);
         bb.add(x_[i]);
@@ -276,7 +821,7 @@ void Foam::GranularCollision<CloudType>::buildList()
     {
         nb[d] = max(label(1), label(span[d]/range));
     }
-    while (scalar(nb[0])*nb[1]*nb[2] > 8.0*n + 27)
+    while (scalar(nb[0])*nb[1]*nb[2] > 8.0*nTot + 27)
     {
         for (direction d = 0; d < 3; ++d)
         {
@@ -300,8 +845,8 @@ void Foam::GranularCollision<CloudType>::buildList()
 
     binHead_.setSize(nb[0]*nb[1]*nb[2]);
     binHead_ = -1;
-    binNext_.setSize(n);
-    for (label i = n - 1; i >= 0; --i)
+    binNext_.setSize(nTot);
+    for (label i = nTot - 1; i >= 0; --i)
     {
         label b[3];
         binIndex(x_[i], b);
@@ -339,17 +884,34 @@ void Foam::GranularCollision<CloudType>::buildList()
                             continue;
                         }
                         const scalar cut = r_[i] + r_[j] + skin_;
-                        if (magSqr(x_[i] - x_[j]) < cut*cut)
+                        if (magSqr(x_[i] - x_[j]) >= cut*cut)
+                        {
+                            continue;
+                        }
+                        if (j < n)
                         {
                             nbr_.append(j);
                             const auto it = oldXi.find(pairKey(i, j));
                             xi_.append(it == oldXi.end() ? Zero : it->second);
+                        }
+                        else
+                        {
+                            // Stored in the evaluation order: I = the
+                            // smaller identity
+                            haloNbr_.append(j);
+                            const auto it = oldHaloXi.find(haloPair{i, id_[j]});
+                            const vector xi
+                            (
+                                it == oldHaloXi.end() ? Zero : it->second
+                            );
+                            haloXi_.append(id_[j] < id_[i] ? -xi : xi);
                         }
                     }
                 }
             }
         }
         first_[i+1] = nbr_.size();
+        haloFirst_[i+1] = haloNbr_.size();
     }
 }
 
@@ -361,7 +923,7 @@ Foam::label Foam::GranularCollision<CloudType>::evaluateForces
     const bool note
 )
 {
-    const label n = x_.size();
+    const label n = nOwn_;
     const label nW = wallPoint_.size();
     label nContacts = 0;
     scalar vn2Max = 0;
@@ -370,56 +932,24 @@ Foam::label Foam::GranularCollision<CloudType>::evaluateForces
     // in its drift loop, which saves a pass over the arrays)
 
     // The law's coefficients without the cohesion, which depends on the
-    // pair's alpha (eqs. 15-16, the same pure function as parameters())
+    // pair's alpha (set in pairContact)
     contactLaws::contactParameters par = coeffs_.parameters(0, 0);
-    const scalar omegaWet = coeffs_.omegaWet();
-    const scalar omegaDry = coeffs_.omegaDry();
+    contactLaws::contactGeometry g;
+    contactLaws::contactForce cf;
 
     for (label i = 0; i < n; ++i)
     {
-        const vector xI(x_[i]);
-        const scalar rI = r_[i];
         vector FI(Zero);
         vector TI(Zero);
 
         for (label k = first_[i]; k < first_[i+1]; ++k)
         {
             const label j = nbr_[k];
-            const scalar rSum = rI + r_[j];
 
-            // Cheap reject before the full geometry
-            const vector dx(xI - x_[j]);
-            const scalar d2 = magSqr(dx);
-            if (d2 >= rSum*rSum)
+            if (!pairContact(i, j, par, dt, xi_[k], vn2Max, g, cf))
             {
-                // The law clears the history of a pair apart
-                xi_[k] = Zero;
-
-                if (adaptive_)
-                {
-                    // Approach speed of a near pair, squared, no root
-                    const scalar dv = (v_[i] - v_[j]) & dx;
-                    if (dv < 0)
-                    {
-                        vn2Max = max(vn2Max, dv*dv/d2);
-                    }
-                }
                 continue;
             }
-
-            const contactLaws::contactGeometry g =
-                contactLaws::makeContactGeometry
-                (
-                    xI, x_[j], rI, r_[j], v_[i], v_[j], w_[i], w_[j]
-                );
-
-            par.omega = contactLaws::effectiveCohesion
-            (
-                alpha_[i], alpha_[j], omegaWet, omegaDry
-            );
-
-            const contactLaws::contactForce cf =
-                contactLaws::granularContact(g, par, dt, xi_[k]);
 
             if (g.h > 0)
             {
@@ -439,6 +969,54 @@ Foam::label Foam::GranularCollision<CloudType>::evaluateForces
             // Both contact arms point from the centre to the contact plane
             TI += (-g.rI*g.n) ^ cf.Ft;
             T_[j] += (-g.rJ*g.n) ^ cf.Ft;
+        }
+
+        // The halo partners: the force on the own particle only. Both
+        // processors evaluate the pair in the same order from the same
+        // numbers, so the reaction on the other side is exactly opposite
+        // and both histories stay equal
+        for (label k = haloFirst_[i]; k < haloFirst_[i+1]; ++k)
+        {
+            const label j = haloNbr_[k];
+            const bool swap = id_[j] < id_[i];
+
+            if
+            (
+                !pairContact
+                (
+                    swap ? j : i, swap ? i : j, par, dt, haloXi_[k], vn2Max,
+                    g, cf
+                )
+            )
+            {
+                continue;
+            }
+
+            if (g.h > 0)
+            {
+                // Counted on the side that holds I: once over all
+                if (!swap)
+                {
+                    ++nContacts;
+                }
+                vn2Max = max(vn2Max, sqr(g.vRel & g.n));
+
+                if (note)
+                {
+                    coeffs_.noteContact(g, 1/(invM_[i] + invM_[j]));
+                }
+            }
+
+            if (swap)
+            {
+                FI -= cf.total();
+                TI += (-g.rJ*g.n) ^ cf.Ft;
+            }
+            else
+            {
+                FI += cf.total();
+                TI += (-g.rI*g.n) ^ cf.Ft;
+            }
         }
 
         F_[i] += FI;
@@ -504,20 +1082,29 @@ void Foam::GranularCollision<CloudType>::noteInitialOverlaps() const
 {
     // As granularContact on its first step: a packing that starts
     // compressed has stored energy but no speed yet
+    // (the pairs with own partners, then those with halos)
+    auto note = [this](const label i, const label j)
+    {
+        const contactLaws::contactGeometry g =
+            contactLaws::makeContactGeometry
+            (
+                x_[i], x_[j], r_[i], r_[j], Zero, Zero, Zero, Zero
+            );
+        if (g.h > 0)
+        {
+            coeffs_.noteContact(g, 1/(invM_[i] + invM_[j]));
+        }
+    };
+
     for (label i = 0; i + 1 < first_.size(); ++i)
     {
         for (label k = first_[i]; k < first_[i+1]; ++k)
         {
-            const label j = nbr_[k];
-            const contactLaws::contactGeometry g =
-                contactLaws::makeContactGeometry
-                (
-                    x_[i], x_[j], r_[i], r_[j], Zero, Zero, Zero, Zero
-                );
-            if (g.h > 0)
-            {
-                coeffs_.noteContact(g, 1/(invM_[i] + invM_[j]));
-            }
+            note(i, nbr_[k]);
+        }
+        for (label k = haloFirst_[i]; k < haloFirst_[i+1]; ++k)
+        {
+            note(i, haloNbr_[k]);
         }
     }
 }
@@ -643,13 +1230,14 @@ Foam::GranularCollision<CloudType>::GranularCollision
     capSigma_(0),
     capTheta_(0),
     capCoupled_(0),
+    nOwn_(0),
+    rMaxAll_(0),
     nBuilds_(0),
     nSubSteps_(0),
     nParticleSteps_(0),
-    demTime_(0)
+    demTime_(0),
+    demCpuTime_(0)
 {
-    checkSerial();
-
     if (maxSubSteps_ < minSubSteps_)
     {
         FatalIOErrorInFunction(this->coeffDict())
@@ -690,10 +1278,13 @@ Foam::GranularCollision<CloudType>::GranularCollision
     capCoupled_(cm.capCoupled_),
     wallPoint_(cm.wallPoint_),
     wallNormal_(cm.wallNormal_),
+    nOwn_(0),
+    rMaxAll_(0),
     nBuilds_(0),
     nSubSteps_(0),
     nParticleSteps_(0),
-    demTime_(0)
+    demTime_(0),
+    demCpuTime_(0)
 {}
 
 
@@ -719,7 +1310,6 @@ Foam::label Foam::GranularCollision<CloudType>::nSubCycles() const
 {
     // CollidingCloud::motion calls this once per fluid step before it
     // tracks: the only point at which the start state can be taken
-    checkSerial();
 
     CloudType& cloud = const_cast<CloudType&>(this->owner());
 
@@ -787,12 +1377,21 @@ template<class CloudType>
 void Foam::GranularCollision<CloudType>::collide()
 {
     const auto tStart = std::chrono::steady_clock::now();
+    const std::clock_t cStart = std::clock();
 
     CloudType& cloud = this->owner();
     const scalar deltaT = cloud.db().time().deltaTValue();
     const label n = cloud.size();
     const label nW = wallPoint_.size();
     const bool coupled = cloud.solution().coupled();
+    const bool par = Pstream::parRun();
+
+    if (par)
+    {
+        exchangeStartStates(cloud);
+    }
+    nOwn_ = n;
+    id_.setSize(n);
 
     // 1. Gather, restarting each particle from its start state
 
@@ -882,6 +1481,7 @@ void Foam::GranularCollision<CloudType>::collide()
             alpha_[i] = parcelAlpha(p);
             dMax = max(dMax, p.d());
             index[k] = i;
+            id_[i] = k;
             ++i;
         }
     }
@@ -894,6 +1494,12 @@ void Foam::GranularCollision<CloudType>::collide()
             << " position" << endl;
     }
 
+    if (par)
+    {
+        reduce(dMax, maxOp<scalar>());
+    }
+    rMaxAll_ = 0.5*dMax;
+
     if (skin_ <= 0)
     {
         skin_ = 0.1*dMax;
@@ -902,7 +1508,11 @@ void Foam::GranularCollision<CloudType>::collide()
     // 2. Tangential histories from the collision records (granularContact's
     // convention: the record of i about j holds xi with I = i)
     pendingXi_.clear();
+    pendingHaloXi_.clear();
     first_.clear();
+    haloFirst_.clear();
+    haloNbr_.clear();
+    haloXi_.clear();
     for (label i = 0; i < n; ++i)
     {
         const parcelType& p = *parcels[i];
@@ -914,6 +1524,18 @@ void Foam::GranularCollision<CloudType>::collide()
 
             if (it == index.end())
             {
+                // A partner on another processor: a halo once selected
+                if (par)
+                {
+                    pendingHaloXi_
+                    [
+                        haloPair
+                        {
+                            i,
+                            key(rec.origProcOfOther(), rec.origIdOfOther())
+                        }
+                    ] = rec.collisionData();
+                }
                 continue;
             }
             const label j = it->second;
@@ -950,6 +1572,10 @@ void Foam::GranularCollision<CloudType>::collide()
     // the cloud for the smallest pair and the Rayleigh time
     // The list first: the first step's sub-cycle choice sees the
     // initial overlaps
+    if (par)
+    {
+        selectHalos();
+    }
     buildList();
     if (!started_)
     {
@@ -992,6 +1618,15 @@ void Foam::GranularCollision<CloudType>::collide()
                     vn2Max = max(vn2Max, dv*dv/(magSqr(dx) + VSMALL));
                 }
             }
+            for (label k = haloFirst_[i]; k < haloFirst_[i+1]; ++k)
+            {
+                const vector dx(x_[i] - x_[haloNbr_[k]]);
+                const scalar dv = (v_[i] - v_[haloNbr_[k]]) & dx;
+                if (dv < 0)
+                {
+                    vn2Max = max(vn2Max, dv*dv/(magSqr(dx) + VSMALL));
+                }
+            }
         }
         vnMax_ = sqrt(vn2Max);
     }
@@ -1006,6 +1641,11 @@ void Foam::GranularCollision<CloudType>::collide()
         scalar h = 0;
         if (adaptive_)
         {
+            // The same step on every processor
+            if (par)
+            {
+                reduce(vnMax_, maxOp<scalar>());
+            }
             h = adaptiveStep(deltaT, mStar, rBar, tRayleigh);
             if (tSub + h >= deltaT*(1 - SMALL))
             {
@@ -1058,8 +1698,18 @@ void Foam::GranularCollision<CloudType>::collide()
             }
         }
 
+        // All processors build together (the halos change): the halo
+        // exchange also tells every processor whether one must
+        if (par)
+        {
+            rebuild = updateHalos(rebuild);
+        }
         if (rebuild)
         {
+            if (par)
+            {
+                selectHalos();
+            }
             buildList();
         }
 
@@ -1089,6 +1739,11 @@ void Foam::GranularCollision<CloudType>::collide()
     // 4. Write back: position, velocity, rotation, records
 
     label nStopped = 0;
+    const polyBoundaryMesh& pbm = cloud.pMesh().boundaryMesh();
+    DynamicList<parcelType*> leaving;
+    DynamicList<vector> leavingRemaining;
+    DynamicList<vector> leavingJ;
+    boolList left(n, false);
     for (label i = 0; i < n; ++i)
     {
         parcelType& p = *parcels[i];
@@ -1098,10 +1753,21 @@ void Foam::GranularCollision<CloudType>::collide()
         const vector delta(x_[i] - p.position());
         if (magSqr(delta) > 0)
         {
-            p.track(delta, 0);
-            if (p.onBoundaryFace())
+            const scalar f = p.track(delta, 0);
+            if (p.onBoundaryFace() && f > 0)
             {
-                ++nStopped;
+                if (isA<processorPolyPatch>(pbm[p.patch()]))
+                {
+                    // Finishes the move on the neighbour (transferParcels)
+                    left[i] = true;
+                    leaving.append(&p);
+                    leavingRemaining.append(f*delta);
+                    leavingJ.append(J_[i]);
+                }
+                else
+                {
+                    ++nStopped;
+                }
             }
         }
 
@@ -1151,6 +1817,22 @@ void Foam::GranularCollision<CloudType>::collide()
             ).collisionData() = -xi_[k];
         }
 
+        // A halo pair's record on this side, with I = the own particle
+        for (label k = haloFirst_[i]; k < haloFirst_[i+1]; ++k)
+        {
+            const label j = haloNbr_[k];
+            const scalar rSum = r_[i] + r_[j];
+            if (magSqr(x_[i] - x_[j]) >= rSum*rSum)
+            {
+                continue;
+            }
+            pI.collisionRecords().matchPairRecord
+            (
+                keyProc(id_[j]),
+                keyId(id_[j])
+            ).collisionData() = id_[j] < id_[i] ? -haloXi_[k] : haloXi_[k];
+        }
+
         for (label wi = 0; wi < nW; ++wi)
         {
             const scalar d = (x_[i] - wallPoint_[wi]) & wallNormal_[wi];
@@ -1174,6 +1856,10 @@ void Foam::GranularCollision<CloudType>::collide()
         cloud.UTrans().field() = UTrans0_;
         for (label i = 0; i < n; ++i)
         {
+            if (left[i])
+            {
+                continue;
+            }
             const parcelType& p = *parcels[i];
             cloud.UTrans()[p.cell()] -= p.nParticle()*J_[i];
         }
@@ -1199,6 +1885,12 @@ void Foam::GranularCollision<CloudType>::collide()
         }
     }
 
+    if (par)
+    {
+        // After the last use of parcels: some of them leave
+        transferParcels(leaving, leavingRemaining, leavingJ, coupled, nStopped);
+    }
+
     if (nStopped)
     {
         WarningInFunction
@@ -1215,8 +1907,14 @@ void Foam::GranularCollision<CloudType>::collide()
         ).count();
 
     demTime_ += elapsed;
+    demCpuTime_ += scalar(std::clock() - cStart)/CLOCKS_PER_SEC;
     nSubSteps_ += nSub;
     nParticleSteps_ += scalar(n)*nSub;
+
+    if (par)
+    {
+        reduce(nContacts, sumOp<label>());
+    }
 
     Info<< "    " << typeName << ": " << nSub << " sub-steps of " << hMin;
     if (hMax > hMin*(1 + SMALL))
@@ -1225,7 +1923,9 @@ void Foam::GranularCollision<CloudType>::collide()
     }
     Info<< " s, " << nContacts << " contacts, "
         << nBuilds_ - nBuilds0 << " list builds, "
-        << scalar(n)*nSub/(elapsed + VSMALL) << " particle-steps/s" << endl;
+        << scalar(n)*nSub/(elapsed + VSMALL) << " particle-steps/s"
+        << " (processor 0); DEM wall time " << demTime_ << " s, CPU time "
+        << demCpuTime_ << " s so far" << endl;
 }
 
 

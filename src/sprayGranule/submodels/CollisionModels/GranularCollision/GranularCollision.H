@@ -92,8 +92,31 @@ Description
     Differences to the stock path: the fluid forces are frozen over a
     fluid step (the stock path re-evaluates them every sub-cycle);
     forceRampTime is not supported; a parcel injected during the step is
-    integrated over the whole step. Serial only: in parallel runs the
-    engine stops with a FatalError (use pairCollision there).
+    integrated over the whole step.
+
+    In parallel every processor integrates its own parcels. Its halo is
+    the parcels of the other processors within the interaction range of
+    its own: those whose distance to the bounding box of the processor's
+    own DEM positions is below r + r_max + skin (complete: a pair of the
+    Verlet list is within r_i + r_j + skin). Halos are chosen, with their
+    identity, radius, alpha, mass and inertia, at every list build (which
+    all processors then do together), and their position, velocity and
+    angular velocity are exchanged after every drift (one message per
+    neighbour and sub-step): so each processor evaluates every pair of its
+    own parcels with their current partners and applies the force to its
+    own. A pair across processors is evaluated on both sides in the same
+    order (I = the smaller identity (origProc, origId)) from the same
+    numbers, so both sides carry the same tangential history bit for bit
+    and the forces are exactly opposite; its history lives in both
+    parcels' collision records, so it moves with a parcel to another
+    processor. Start states of parcels that the tracking step moved to
+    another processor are sent after them; a parcel whose short move to
+    its DEM position crosses a processor patch is sent over and finishes
+    it there (with its coupled impulse for UTrans). Wall planes are
+    collected from the wall faces of all processors. The sums over a
+    particle's contacts come in another order than in serial, so serial
+    and parallel runs agree to round-off, which a granular packing then
+    amplifies.
 
     One parcel is one particle (nParticle is ignored), radius d/2.
 
@@ -153,6 +176,7 @@ SourceFiles
 #include "CollisionModel.H"
 #include "granularContactCoeffs.H"
 #include "DynamicList.H"
+#include "boundBox.H"
 #include <unordered_map>
 #include <cstdint>
 
@@ -205,6 +229,46 @@ class GranularCollision
             scalar capDepth;
             vector capNormal;
         };
+
+
+        //- A halo particle as sent at a list build
+        struct haloParticle
+        {
+            std::uint64_t id;
+            vector x;
+            vector v;
+            vector w;
+            scalar r;
+            scalar invM;
+            scalar invI;
+            scalar alpha;
+        };
+
+        //- Key of (own particle index, identity of a halo partner)
+        struct haloPair
+        {
+            label i;
+            std::uint64_t id;
+
+            bool operator==(const haloPair& b) const
+            {
+                return i == b.i && id == b.id;
+            }
+        };
+
+        struct haloPairHash
+        {
+            std::size_t operator()(const haloPair& a) const
+            {
+                return
+                    std::hash<std::uint64_t>()
+                    (
+                        a.id ^ (std::uint64_t(a.i)*0x9E3779B97F4A7C15ull)
+                    );
+            }
+        };
+
+        typedef std::unordered_map<haloPair, vector, haloPairHash> haloXiMap;
 
 
     // Private data
@@ -329,6 +393,41 @@ class GranularCollision
             std::unordered_map<std::uint64_t, vector> pendingXi_;
 
 
+        // Halos (parallel runs): entries n .. n + nHalo - 1 of x_, v_,
+        // w_, r_, invM_, invI_, alpha_ and id_, n the number of own parcels
+
+            //- Identity key of own and halo particles
+            DynamicList<std::uint64_t> id_;
+
+            //- Own parcels
+            label nOwn_;
+
+            //- Own particles sent to each processor as halos
+            List<DynamicList<label>> haloSend_;
+
+            //- First halo index and number of halos from each processor
+            labelList haloRecvStart_;
+            labelList haloRecvSize_;
+
+            //- Message buffers of the sub-step exchange (x, v, w)
+            List<List<vector>> haloSendBuf_;
+            List<List<vector>> haloRecvBuf_;
+
+            //- Verlet list of own-halo pairs in compressed rows (the halo
+            //  partners of own particle i), and their histories in the
+            //  evaluation order (I = the smaller identity)
+            DynamicList<label> haloFirst_;
+            DynamicList<label> haloNbr_;
+            DynamicList<vector> haloXi_;
+
+            //- Histories of own-halo pairs waiting for the first list
+            //  build, with I = the own particle
+            haloXiMap pendingHaloXi_;
+
+            //- Largest radius over all processors [m]
+            scalar rMaxAll_;
+
+
         // Statistics
 
             //- Number of list builds in the run
@@ -340,8 +439,12 @@ class GranularCollision
             //- Particle-steps done in the run
             scalar nParticleSteps_;
 
-            //- CPU time spent in the arrays [s]
+            //- Wall-clock time spent in collide() [s]
             scalar demTime_;
+
+            //- CPU time of the process in collide() [s] (on a shared
+            //  machine the fair measure)
+            scalar demCpuTime_;
 
 
     // Private Member Functions
@@ -360,8 +463,55 @@ class GranularCollision
             return (std::uint64_t(i) << 32) | std::uint64_t(j);
         }
 
-        //- Stop in parallel runs (no halo exchange yet)
-        void checkSerial() const;
+        //- Origin processor and id of an identity key
+        static label keyProc(const std::uint64_t k)
+        {
+            return label(std::uint32_t(k >> 32));
+        }
+
+        static label keyId(const std::uint64_t k)
+        {
+            return label(std::uint32_t(k & 0xffffffffu));
+        }
+
+        //- Parallel: send the start states of parcels that the tracking
+        //  step moved to another processor after them
+        void exchangeStartStates(const CloudType& cloud) const;
+
+        //- Parallel: choose and receive the halos at a list build
+        void selectHalos();
+
+        //- Parallel: exchange the halos' position, velocity and angular
+        //  velocity after a drift, with this processor's rebuild flag;
+        //  returns whether any processor needs a list build (then the
+        //  halos are chosen anew)
+        bool updateHalos(const bool rebuild);
+
+        //- Parallel: send parcels whose short move to the DEM position
+        //  stopped on a processor patch to the neighbour, which finishes
+        //  the move and adds their coupled impulse J to its UTrans
+        void transferParcels
+        (
+            DynamicList<parcelType*>& parcels,
+            DynamicList<vector>& remaining,
+            DynamicList<vector>& J,
+            const bool coupled,
+            label& nStopped
+        );
+
+        //- The law for the pair I, J with history xi; false (history
+        //  cleared, the approach speed noted in vn2Max) when apart
+        inline bool pairContact
+        (
+            const label I,
+            const label J,
+            contactLaws::contactParameters& par,
+            const scalar dt,
+            vector& xi,
+            scalar& vn2Max,
+            contactLaws::contactGeometry& g,
+            contactLaws::contactForce& cf
+        ) const;
 
         //- dragCoupling: conservative (true, default) or stock (false)
         static bool readDragCoupling(const dictionary& coeffDict);
