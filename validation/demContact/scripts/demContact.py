@@ -39,6 +39,11 @@ BOX = (200e-6, 100e-6, 100e-6)
 Y0 = 43e-6          # off the cell faces (2 cells of 50 um)
 Z0 = 43e-6
 
+# The collision model of the cases: pairCollision (pair model
+# granularContact, wall model granularWall/noWall) or granularCollision
+# (the fast engine, walls planes/none), set by main for each variant
+MODEL = 'pairCollision'
+
 
 # --------------------------------------------------------------------------
 # Running and reading cases
@@ -54,6 +59,7 @@ def run_case(case, particles, endTime, deltaT, np_=1, cluster=None,
     parts = ';'.join('%r,%r,%r:%r,%r,%r:%r' % (tuple(x) + tuple(u) + (d,))
                      for x, u, d in particles)
     args = [case, 'sprayGranuleFoam', repr(endTime), repr(deltaT), parts]
+    coeffs.setdefault('COLLISIONMODEL', MODEL)
     args += ['%s=%s' % (k, v) for k, v in coeffs.items() if k != '_tries']
     makeCase.make(*args)
     if cluster:
@@ -338,7 +344,9 @@ def bad_input(work):
     base = os.path.join(work, 'badInput_base')
     parts = [((0.5 * BOX[0] - 1.5 * R, Y0, Z0), (0.1, 0, 0), D),
              ((0.5 * BOX[0] + 1.5 * R, Y0, Z0), (-0.1, 0, 0), D)]
-    run_case(base, parts, 2e-6, 1e-6, OMEGAWET=1e4, OMEGADRY=1e5)
+    # Through the pair model (the engine reads the same checked class)
+    run_case(base, parts, 2e-6, 1e-6, OMEGAWET=1e4, OMEGADRY=1e5,
+             COLLISIONMODEL='pairCollision')
     cloudFile = os.path.join('constant', 'kinematicCloudProperties')
     # (name, regex, replacement, expected fatal, words the log must contain)
     tests = [
@@ -529,18 +537,15 @@ def plotAgglomerate(out, sweep):
     plt.close(fig)
 
 
-def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument('--quick', action='store_true')
-    ap.add_argument('--out', default=os.path.join(HERE, '..'))
-    ap.add_argument('--work', default=None)
-    a = ap.parse_args()
-    out = os.path.abspath(a.out)
-    work = a.work or os.path.join(out, 'run' + ('Quick' if a.quick else ''))
-    if os.path.exists(work):
-        shutil.rmtree(work)
-    os.makedirs(work)
-    rep = Report(out)
+def verification(a, work, rep, out, engine):
+    """Cases 1-6 with the pair model (engine False) or the fast engine
+    granularCollision (engine True: the same targets and tolerances, the
+    quantities prefixed 'engine ')."""
+    global MODEL
+    MODEL = 'granularCollision' if engine else 'pairCollision'
+    pre = 'engine ' if engine else ''
+    work = os.path.join(work, 'engine') if engine else work
+    os.makedirs(work, exist_ok=True)
 
     # 1. Head-on elastic pair: contact time and energy against steps
     steps = [50] if a.quick else [10, 20, 50, 100, 200]
@@ -549,21 +554,21 @@ def main():
         r = head_on(work, 0.2, 0.0, n)
         sweep.append(r)
         tag = 'N%d' % n
-        rep.record('headOn_stepsPerContact_' + tag, r['stepsPerContact'], None,
+        rep.record(pre.replace(' ', '_') + 'headOn_stepsPerContact_' + tag, r['stepsPerContact'], None,
                    '-', r['runtime'])
-        rep.record('headOn_contactTime_' + tag, r['duration'], r['tc'], 's',
+        rep.record(pre.replace(' ', '_') + 'headOn_contactTime_' + tag, r['duration'], r['tc'], 's',
                    r['runtime'])
-        rep.record('headOn_energyRatio_' + tag, r['keRatio'], 1.0, '-',
+        rep.record(pre.replace(' ', '_') + 'headOn_energyRatio_' + tag, r['keRatio'], 1.0, '-',
                    r['runtime'])
         print('    head-on N = %3d: %6.1f steps/contact, contact time error '
               '%+.3e, energy error %+.3e, run time %.2f s'
               % (n, r['stepsPerContact'], r['duration'] / r['tc'] - 1,
                  r['keRatio'] - 1, r['runtime']))
     r50 = next(s for s, n in zip(sweep, steps) if n == 50)
-    rep.check('headOn contact time at %.0f steps/contact' % r50['stepsPerContact'],
+    rep.check(pre + 'headOn contact time at %.0f steps/contact' % r50['stepsPerContact'],
               r50['duration'], r50['tc'], 0.01, 's', r50['runtime'],
               what='(Hertz t_c = 2.868 (m*^2/(rBar E*^2 v))^(1/5))')
-    rep.check('headOn kinetic energy after/before', r50['keRatio'], 1.0, 0.01,
+    rep.check(pre + 'headOn kinetic energy after/before', r50['keRatio'], 1.0, 0.01,
               '-', r50['runtime'])
 
     # 2. Damped pair: restitution against impact speed, reference by a
@@ -578,43 +583,46 @@ def main():
         tRef = time.time() - t0
         eSer, x = ref.restitution_series(MASS, R, EBAR, gamma, v)
         damped.append(dict(v=v, e=r['e'], eRef=eRef, eSer=eSer, gamma=gamma))
-        rep.check('damped e at v = %g m/s' % v, r['e'], eRef, 0.01, '-',
+        rep.check(pre + 'damped e at v = %g m/s' % v, r['e'], eRef, 0.01, '-',
                   r['runtime'], what='(reference: 20000 steps/contact, %.2f s)'
                   % tRef)
-        rep.check('damped e at v = %g m/s vs series' % v, r['e'], eSer, 0.01,
+        rep.check(pre + 'damped e at v = %g m/s vs series' % v, r['e'], eSer, 0.01,
                   '-', r['runtime'],
                   what='(Ramirez et al. 1999 series, x = %.3f)' % x)
     if len(damped) > 1:
         mono = all(damped[i + 1]['e'] < damped[i]['e']
                    for i in range(len(damped) - 1))
-        print('%s damped e falls with impact speed: %s'
-              % ('PASS' if mono else 'FAIL',
+        print('%s %sdamped e falls with impact speed: %s'
+              % ('PASS' if mono else 'FAIL', pre,
                  ', '.join('%.4f' % d['e'] for d in damped)))
         rep.failed += 0 if mono else 1
 
     # 3. Cohesive pair at rest (dry, alpha = 0), and the pull-off force
     wet, dry = 20e3, 150e3
     r = cohesive_rest(work, 0.0, wet, dry)
-    rep.check('cohesive equilibrium overlap (omega = %g)' % r['omega'],
+    rep.check(pre + 'cohesive equilibrium overlap (omega = %g)' % r['omega'],
               r['h'], r['heq'], 0.01, 'm', r['runtime'],
               what='(solves (2/3) Ebar sqrt(rBar) h^1.5 = omega A(h))')
-    Fpull, hpull = ref.pull_off(EBAR, R, R, dry)
-    hstar = (2 * math.pi * dry * math.sqrt(0.5 * R) / EBAR)**2
-    Fan = 2.0 / 3.0 * math.pi * dry * 0.5 * R * hstar
-    rep.check('pull-off force of the law (omega = %g)' % dry, Fpull, Fan, 0.01,
-              'N', 0.0, what='(small-overlap analytic (2/3) pi omega rBar h*)')
+    if not engine:
+        # The law's own pull-off force: no run, the same for both models
+        Fpull, hpull = ref.pull_off(EBAR, R, R, dry)
+        hstar = (2 * math.pi * dry * math.sqrt(0.5 * R) / EBAR)**2
+        Fan = 2.0 / 3.0 * math.pi * dry * 0.5 * R * hstar
+        rep.check('pull-off force of the law (omega = %g)' % dry, Fpull, Fan,
+                  0.01, 'N', 0.0,
+                  what='(small-overlap analytic (2/3) pi omega rBar h*)')
 
     # 4. Friction: sliding to rolling on a wall
     roll = None
     if not a.quick:
         roll = rolling(work)
-        rep.check('rolling speed after sliding', roll['v'], 5.0 / 7.0 * roll['v0'],
+        rep.check(pre + 'rolling speed after sliding', roll['v'], 5.0 / 7.0 * roll['v0'],
                   0.01, 'm/s', roll['runtime'])
-        rep.check('rolling: v = omega r (contact sticks)', roll['wr'], roll['v'],
+        rep.check(pre + 'rolling: v = omega r (contact sticks)', roll['wr'], roll['v'],
                   0.01, 'm/s', roll['runtime'])
-        rep.check('energy left after sliding', roll['keRatio'], 5.0 / 7.0, 0.01,
+        rep.check(pre + 'energy left after sliding', roll['keRatio'], 5.0 / 7.0, 0.01,
                   '-', roll['runtime'])
-        rep.check('time to rolling from the slip deceleration', roll['tMeet'],
+        rep.check(pre + 'time to rolling from the slip deceleration', roll['tMeet'],
                   roll['tRoll'], 0.01, 's', roll['runtime'],
                   what='(2 v0/(7 mu g))')
 
@@ -624,7 +632,7 @@ def main():
     for al in alphas:
         r = cohesive_rest(work, al, wet, dry)
         blend.append(dict(alpha=al, h=r['h'], heq=r['heq'], wet=wet, dry=dry))
-        rep.check('wet/dry: overlap at alpha = %g (omega_eff = %g)'
+        rep.check(pre + 'wet/dry: overlap at alpha = %g (omega_eff = %g)'
                   % (al, r['omega']), r['h'], r['heq'], 0.01, 'm', r['runtime'])
 
     # 6. Parallel: the agglomerate on 1 and on 2 processors
@@ -635,15 +643,15 @@ def main():
         dev = max(sep(ser[m], par[m]) for m in ser if m in par) / 1e-5
         N0 = len(n0)
         ok = nSer == N0 and nPar == N0 and len(par) == N0 and dev < 1e-6
-        print('%s parallel agglomerate: %d/%d particles serial, %d/%d on 2 '
+        print('%s %sparallel agglomerate: %d/%d particles serial, %d/%d on 2 '
               'processors, largest position difference %.3g d (tolerance '
               '1e-6 d; particles moved up to %.3g d), run time %.2f s serial,'
               ' %.2f s on 2'
-              % ('PASS' if ok else 'FAIL', nSer, N0, nPar, N0, dev, moved,
+              % ('PASS' if ok else 'FAIL', pre, nSer, N0, nPar, N0, dev, moved,
                  tSer, tPar))
         rep.failed += 0 if ok else 1
-        rep.record('agglomerate_particles_np2', nPar, N0, '-', tPar)
-        rep.record('agglomerate_maxDisplacement', moved, None, 'd', tSer)
+        rep.record(pre.replace(' ', '_') + 'agglomerate_particles_np2', nPar, N0, '-', tPar)
+        rep.record(pre.replace(' ', '_') + 'agglomerate_maxDisplacement', moved, None, 'd', tSer)
 
         # Error against steps per contact and run time for many bodies:
         # the agglomerate after 10 us against a 400-steps-per-contact run
@@ -653,8 +661,8 @@ def main():
             x, _, t, _, ke = agglomerate(work, 1, n, 1e-5)
             dx = max(sep(x[m], ref_[m]) for m in ref_) / 1e-5
             aggSweep.append(dict(n=n, dx=dx, dke=ke / keRef - 1, runtime=t))
-            rep.record('agglomerate_positionError_N%d' % n, dx, 0, 'd', t)
-            rep.record('agglomerate_kineticEnergyError_N%d' % n, ke / keRef - 1,
+            rep.record(pre.replace(' ', '_') + 'agglomerate_positionError_N%d' % n, dx, 0, 'd', t)
+            rep.record(pre.replace(' ', '_') + 'agglomerate_kineticEnergyError_N%d' % n, ke / keRef - 1,
                        0, '-', t)
             print('    agglomerate N = %3d: position error %.3e d, kinetic '
                   'energy error %+.3e, run time %.2f s (reference N = 400: '
@@ -663,11 +671,34 @@ def main():
         # because granularContact checks the initial overlaps (without that
         # check the error at 50 steps was 4e-2 d and 1.6e-2 in energy)
         a50 = next(q for q in aggSweep if q['n'] == 50)
-        rep.check('agglomerate kinetic energy at 50 steps/contact',
+        rep.check(pre + 'agglomerate kinetic energy at 50 steps/contact',
                   1 + a50['dke'], 1.0, 0.01, '-', a50['runtime'],
                   what='(against 400 steps/contact, 360 particles, 10 us)')
-        plotAgglomerate(out, aggSweep)
-        rep.record('agglomerate_maxPositionDifference_np2', dev, 0, 'd', tPar)
+        if not engine:
+            plotAgglomerate(out, aggSweep)
+        rep.record(pre.replace(' ', '_') + 'agglomerate_maxPositionDifference_np2', dev, 0, 'd', tPar)
+
+    return sweep, damped, blend, roll
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument('--quick', action='store_true')
+    ap.add_argument('--out', default=os.path.join(HERE, '..'))
+    ap.add_argument('--work', default=None)
+    ap.add_argument('--model', default='both', choices=('pair', 'both'),
+                    help='pair: the pair model only; both: also the engine')
+    a = ap.parse_args()
+    out = os.path.abspath(a.out)
+    work = a.work or os.path.join(out, 'run' + ('Quick' if a.quick else ''))
+    if os.path.exists(work):
+        shutil.rmtree(work)
+    os.makedirs(work)
+    rep = Report(out)
+
+    sweep, damped, blend, roll = verification(a, work, rep, out, False)
+    if a.model in ('both', 'engine'):
+        verification(a, work, rep, out, True)
 
     # Bad input: a FatalIOError naming the keyword and the file, or a warning
     for name, ok, detail in bad_input(work):

@@ -14,7 +14,8 @@ template = os.path.join(here, '..', 'cases', 'pair')
 
 defaults = dict(E='1e7', NU='0.3', GAMMA='0', KAPPA='0', MU='0',
                 OMEGAWET='0', OMEGADRY='0', STEPS='50', WALLMODEL='noWall',
-                ALPHA='uniform 0', GRAVITY='0', FORCES='', WRITEINTERVAL='1')
+                ALPHA='uniform 0', GRAVITY='0', FORCES='', WRITEINTERVAL='1',
+                COLLISIONMODEL='pairCollision')
 
 
 def make(case, app, endTime, deltaT, parts, *keyValues):
@@ -51,6 +52,9 @@ def make(case, app, endTime, deltaT, parts, *keyValues):
             '                fixedValueDistribution { value %s; }\n'
             '            }\n        }' % (i, name, vel, d))
     values['INJECTORS'] = '\n'.join(inj)
+    # The engine's walls: the flat wall patches as planes, with the
+    # particle-wall coefficients = the pair ones, as granularWall here
+    values['WALLS'] = 'planes' if values['WALLMODEL'] == 'granularWall' else 'none'
 
     src = os.path.join(case, 'constant', 'kinematicCloudProperties.template')
     text = open(src).read()

@@ -21,12 +21,21 @@ machine is shared: CPU time is the measure that does not depend on what
 else runs): the driver's CPU time in evolve() for (a), OpenFOAM's
 ExecutionTime between the first and the last step for (b), the LIGGGHTS
 process's CPU time split over its two segments in the ratio of their "Loop
-time" for (c). The wall-clock figures are printed too. Serial only (the
-engine has no parallel path yet).
+time" for (c). The wall-clock figures are printed too.
+
+(a), (b) and (c) run again on 2 ranks (simple decomposition 2 1 1, mpirun
+with mpi_yield_when_idle so that a waiting rank gives its core away on
+this shared machine). Per core there: the particle-steps over the CPU time
+summed over the ranks (engine: the driver's cpuSum; LIGGGHTS: mpirun's
+children; stock: 2 x the master's ExecutionTime), and over 2 x the wall
+time.
+
+Peak memory: VmHWM of every rank, summed (the driver reads
+/proc/self/status), over the particle count.
 
 Writes results.csv (quantity,value,target,unit,runtime_s), prints PASS/FAIL
-per target (engine/LIGGGHTS >= 1.0 on the packed phase, engine/stock >= 20)
-and exits non-zero on a miss.
+per target (engine/LIGGGHTS >= 1.0 on the packed phase serial, >= 0.8 per
+core on 2 ranks, engine/stock >= 20) and exits non-zero on a miss.
 """
 import argparse
 import os
@@ -54,6 +63,9 @@ ADAPTIVE = dict(minSubSteps=10, maxSubSteps=1000, rayleighFraction=0.3,
 TOL_PACKING = 0.01  # relative change of the final packing density
 
 TARGET_LIGGGHTS = 1.0
+TARGET_LIGGGHTS_2 = 0.8     # per core on 2 ranks
+MPIRUN = ["mpirun", "--allow-run-as-root", "--mca", "mpi_yield_when_idle",
+          "1", "-np", "2"]
 TARGET_STOCK = 20.0
 
 # Figures of the reference README (same machine type), used when LIGGGHTS
@@ -72,8 +84,9 @@ def positions(run_dir):
                    cwd=run_dir, stdout=subprocess.DEVNULL, check=True)
 
 
-def run_engine(out, adaptive=False):
-    d = os.path.join(out, "engine" + ("Adaptive" if adaptive else ""))
+def run_engine(out, adaptive=False, nProcs=1):
+    d = os.path.join(out, "engine" + ("Adaptive" if adaptive else "")
+                     + ("_np%d" % nProcs if nProcs > 1 else ""))
     if os.path.exists(d):
         shutil.rmtree(d)
     shutil.copytree(ENGINE_CASE, d)
@@ -101,12 +114,23 @@ def run_engine(out, adaptive=False):
     open(cd, "w").write(s)
     if sh(["blockMesh"], d, "log.blockMesh"):
         return None
+    cmd = ["granularCollisionDriver"]
+    if nProcs > 1:
+        if sh(["decomposePar"], d, "log.decomposePar"):
+            return None
+        cmd = MPIRUN + cmd + ["-parallel"]
     t0 = time.time()
-    rc = sh(["granularCollisionDriver"], d, "log.run")
+    rc = sh(cmd, d, "log.run")
     wall = time.time() - t0
-    rss = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss*1024.0
+    # Peak resident memory, summed over the ranks (the driver's VmHWM)
+    hwm = [float(m.group(1))*1024.0 for m in
+           (re.match(r"^VmHWM (\d+) kB", l)
+            for l in open(os.path.join(d, "log.run"))) if m]
+    rss = hwm[-1] if hwm else float("nan")
+    # evolveCpu: the largest rank's; cpuSum: all ranks'
     pat = re.compile(r"^DEM t (\S+) parcels (\d+) KE (\S+) contacts (\d+) "
-                     r"xMean \S+ \S+ (\S+) evolve (\S+) evolveCpu (\S+)")
+                     r"xMean \S+ \S+ (\S+) evolve (\S+) evolveCpu \S+ "
+                     r"cpuSum (\S+)")
     rows = []
     for line in open(os.path.join(d, "log.run")):
         m = pat.match(line)
@@ -125,9 +149,12 @@ def run_engine(out, adaptive=False):
     tPacked = rows[-1][6] - tCollapse
     wCollapse = rows[nFluid - 1][5]
     wPacked = rows[-1][5] - wCollapse
+    # Per core: over the CPU time summed over the ranks, and over the
+    # ranks' wall time
     return dict(
         collapse=n*NSTEPS/tCollapse, packed=n*NSTEPS/tPacked,
-        collapseWall=n*NSTEPS/wCollapse, packedWall=n*NSTEPS/wPacked,
+        collapseWall=n*NSTEPS/(nProcs*wCollapse),
+        packedWall=n*NSTEPS/(nProcs*wPacked),
         cpu=rows[-1][6],
         nSub=sum(int(m.group(1)) for m in
                  (re.match(r"^\s+granularCollision: (\d+) sub-steps", l)
@@ -138,8 +165,8 @@ def run_engine(out, adaptive=False):
         zMean=(rows[nFluid - 1][4], rows[-1][4]))
 
 
-def run_stock(out):
-    d = os.path.join(out, "stock")
+def run_stock(out, nProcs=1):
+    d = os.path.join(out, "stock" + ("_np%d" % nProcs if nProcs > 1 else ""))
     if os.path.exists(d):
         shutil.rmtree(d)
     shutil.copytree(os.path.join(BENCH, "openfoam-stock"), d)
@@ -153,8 +180,13 @@ def run_stock(out):
     open(cd, "w").write(s)
     if sh(["blockMesh"], d, "log.blockMesh"):
         return None
+    cmd = ["icoUncoupledKinematicParcelFoam"]
+    if nProcs > 1:
+        if sh(["decomposePar"], d, "log.decomposePar"):
+            return None
+        cmd = MPIRUN + cmd + ["-parallel"]
     t0 = time.time()
-    rc = sh(["icoUncoupledKinematicParcelFoam"], d, "log.run")
+    rc = sh(cmd, d, "log.run")
     wall = time.time() - t0
     pat = re.compile(r"^ExecutionTime = (\S+) s\s+ClockTime = (\S+) s")
     tt = [(float(m.group(1)), float(m.group(2))) for m in
@@ -163,14 +195,16 @@ def run_stock(out):
     if rc or len(times) < STOCK_STEPS:
         print("stock run failed (rc %d), see %s/log.run" % (rc, d))
         return None
-    # ExecutionTime is the CPU time of the process, ClockTime the wall time
+    # ExecutionTime is the CPU time of the (master) process, ClockTime the
+    # wall time
     loop = times[-1] - times[0]
     loopWall = max(tt[-1][1] - tt[0][1], 1)
-    return dict(collapse=NPART*(len(times) - 1)/loop,
-                collapseWall=NPART*(len(times) - 1)/loopWall, wall=wall)
+    return dict(collapse=NPART*(len(times) - 1)/(nProcs*loop),
+                collapseWall=NPART*(len(times) - 1)/(nProcs*loopWall),
+                wall=wall)
 
 
-def run_liggghts(out):
+def run_liggghts(out, nProcs=1):
     exe = shutil.which("liggghts")
     if not exe:
         print("liggghts not found: apt-get install -y liggghts")
@@ -179,7 +213,8 @@ def run_liggghts(out):
         exe = shutil.which("liggghts")
     if not exe:
         return None
-    d = os.path.join(out, "liggghts")
+    d = os.path.join(out, "liggghts" + ("_np%d" % nProcs if nProcs > 1
+                                         else ""))
     if os.path.exists(d):
         shutil.rmtree(d)
     os.makedirs(d)
@@ -187,26 +222,31 @@ def run_liggghts(out):
     positions(d)
     t0 = time.time()
     ru0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    rc = sh([exe, "-in", "in.liggghts", "-var", "dt", repr(DT),
-             "-var", "nsteps", str(NSTEPS)], d, "log.run")
+    cmd = [exe, "-in", "in.liggghts", "-var", "dt", repr(DT),
+           "-var", "nsteps", str(NSTEPS)]
+    if nProcs > 1:
+        cmd = MPIRUN + cmd
+    rc = sh(cmd, d, "log.run")
     ru1 = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (ru1.ru_utime + ru1.ru_stime) - (ru0.ru_utime + ru0.ru_stime)
     wall = time.time() - t0
     loops = [(float(m.group(1)), int(m.group(2)), int(m.group(3))) for m in
-             (re.match(r"^Loop time of (\S+) on 1 procs for (\d+) steps "
-                       r"with (\d+) atoms", l)
+             (re.match(r"^Loop time of (\S+) on %d procs for (\d+) steps "
+                       r"with (\d+) atoms" % nProcs, l)
               for l in open(os.path.join(d, "log.run"))) if m]
     if rc or len(loops) != 2:
         print("liggghts run failed (rc %d), see %s/log.run" % (rc, d))
         return None
-    # LIGGGHTS reports wall time per segment; its CPU time is the process's
-    # (set-up is a few hundredths of a second), split between the segments
-    # in the ratio of their wall times
+    # LIGGGHTS reports wall time per segment; its CPU time is the
+    # process's (all ranks', mpirun's children; set-up is a few hundredths
+    # of a second), split between the segments in the ratio of their wall
+    # times
     cw = cpu/(loops[0][0] + loops[1][0])
     return dict(collapse=loops[0][2]*loops[0][1]/(cw*loops[0][0]),
                 packed=loops[1][2]*loops[1][1]/(cw*loops[1][0]),
-                collapseWall=loops[0][2]*loops[0][1]/loops[0][0],
-                packedWall=loops[1][2]*loops[1][1]/loops[1][0], wall=wall)
+                collapseWall=loops[0][2]*loops[0][1]/(nProcs*loops[0][0]),
+                packedWall=loops[1][2]*loops[1][1]/(nProcs*loops[1][0]),
+                wall=wall)
 
 
 def main():
@@ -222,6 +262,10 @@ def main():
     a = run_engine(args.out, adaptive=True)
     s = run_stock(args.out)
     lg = run_liggghts(args.out)
+    # The same on 2 ranks, in the same invocation
+    e2 = run_engine(args.out, nProcs=2)
+    s2 = run_stock(args.out, nProcs=2)
+    lg2 = run_liggghts(args.out, nProcs=2)
     lgSource = "measured"
     if lg is None:
         lg = dict(README_LIGGGHTS, wall=0, collapseWall=0, packedWall=0)
@@ -312,8 +356,70 @@ def main():
     ):
         print("%s %s" % ("PASS" if ok else "FAIL", text))
         fails += 0 if ok else 1
-    print("NOT RUN demBed 2 ranks: the engine is serial only (FatalError in "
-          "parallel)")
+
+    # 2 ranks
+    if e2 is None:
+        print("FAIL demBed engine on 2 ranks: the run failed")
+        return 1
+    print("Reference bed on 2 ranks (per core: CPU time summed over the "
+          "ranks; wall: 2 x the wall time)")
+    print("  engine   collapse %.3g, packed %.3g particle-steps/s/core "
+          "(wall: %.3g / %.3g; %.1f s wall); end: KE %.3g J, %d contacts, "
+          "zMean %.5g m (serial %d contacts, %.5g m)"
+          % (e2["collapse"], e2["packed"], e2["collapseWall"],
+             e2["packedWall"], e2["wall"], e2["KE"][1], e2["contacts"][1],
+             e2["zMean"][1], e["contacts"][1], e["zMean"][1]))
+    if s2:
+        print("  stock    collapse %.3g particle-steps/s/core (wall %.3g)"
+              % (s2["collapse"], s2["collapseWall"]))
+    if lg2:
+        print("  LIGGGHTS collapse %.3g, packed %.3g particle-steps/s/core "
+              "(wall: %.3g / %.3g)" % (lg2["collapse"], lg2["packed"],
+                                      lg2["collapseWall"], lg2["packedWall"]))
+    print("  peak memory: engine serial %.3g kB per particle, 2 ranks %.3g "
+          "kB per particle (VmHWM summed over the ranks)"
+          % (e["rss"]/e["n"]/1e3, e2["rss"]/e2["n"]/1e3))
+    rows2 = [
+        ("engine_np2_collapse", e2["collapse"], "", "particle-steps/s/core",
+         e2["wall"]),
+        ("engine_np2_packed", e2["packed"], "", "particle-steps/s/core",
+         e2["wall"]),
+        ("engine_np2_packed_wall", e2["packedWall"], "",
+         "particle-steps/s/core", e2["wall"]),
+        ("engine_np2_peak_memory_per_particle", e2["rss"]/e2["n"], "", "B",
+         e2["wall"]),
+    ]
+    if s2:
+        rows2 += [("stock_pairCollision_np2_collapse", s2["collapse"], "",
+                   "particle-steps/s/core", s2["wall"]),
+                  ("ratio_engine_stock_np2_collapse",
+                   e2["collapse"]/s2["collapse"], "", "-",
+                   e2["wall"] + s2["wall"])]
+    if lg2:
+        rEL2 = e2["packed"]/lg2["packed"]
+        rEL2w = e2["packedWall"]/lg2["packedWall"]
+        rows2 += [("liggghts_np2_collapse", lg2["collapse"], "",
+                   "particle-steps/s/core", lg2["wall"]),
+                  ("liggghts_np2_packed", lg2["packed"], "",
+                   "particle-steps/s/core", lg2["wall"]),
+                  ("ratio_engine_liggghts_np2_packed", rEL2,
+                   ">= %g" % TARGET_LIGGGHTS_2, "-", e2["wall"] + lg2["wall"]),
+                  ("ratio_engine_liggghts_np2_packed_wall", rEL2w, "", "-",
+                   e2["wall"] + lg2["wall"]),
+                  ("ratio_engine_liggghts_np2_collapse",
+                   e2["collapse"]/lg2["collapse"], "", "-",
+                   e2["wall"] + lg2["wall"])]
+        ok = rEL2 >= TARGET_LIGGGHTS_2
+        print("%s demBed engine/LIGGGHTS packed, 2 ranks, per core: %.3g "
+              "(target >= %g; per core of wall time %.3g)"
+              % ("PASS" if ok else "FAIL", rEL2, TARGET_LIGGGHTS_2, rEL2w))
+        fails += 0 if ok else 1
+    else:
+        print("FAIL demBed engine/LIGGGHTS on 2 ranks: LIGGGHTS did not run")
+        fails += 1
+    with open(args.csv, "a") as f:
+        for q, v, t, u, r in rows2:
+            f.write("%s,%.6g,%s,%s,%.1f\n" % (q, v, t, u, r))
     return 1 if fails else 0
 
 
