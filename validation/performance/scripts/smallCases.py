@@ -236,15 +236,16 @@ def granule_check(out):
                    open(cd).read())
         s = re.sub(r"\nwriteInterval\s+[^;]+;", "\nwriteInterval   1;", s)
         open(cd, "w").write(s)
-        if path == "engine":
-            kcp = os.path.join(d, "constant", "kinematicCloudProperties")
-            s = open(kcp).read()
-            law = re.search(r"granularContactCoeffs\s*\{([^}]*)\}", s)
-            s = s.replace("    collisionModel pairCollision;",
-                          "    collisionModel granularCollision;\n\n"
-                          "    granularCollisionCoeffs\n    {%s"
-                          "    walls none;\n    }\n" % law.group(1))
-            open(kcp, "w").write(s)
+        # The tutorial's own choice is the engine (granularCollisionCoeffs
+        # and pairCollisionCoeffs with the same law are both there): set
+        # the model of each path explicitly
+        kcp = os.path.join(d, "constant", "kinematicCloudProperties")
+        s = open(kcp).read()
+        s = re.sub(r"\n(\s*)collisionModel\s+\w+;",
+                   r"\n\1collisionModel %s;"
+                   % {"engine": "granularCollision",
+                      "stock": "pairCollision"}[path], s, count=1)
+        open(kcp, "w").write(s)
         for cmd in (["blockMesh"], ["setAlphaField"],
                     ["granulePack", "-radius", "250e-6", "-centre",
                      "(5e-4 5e-4 5e-4)", "-diameter", "20e-6", "-fraction",
