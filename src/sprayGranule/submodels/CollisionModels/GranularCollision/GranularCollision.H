@@ -116,7 +116,10 @@ Description
     collected from the wall faces of all processors. The sums over a
     particle's contacts come in another order than in serial, so serial
     and parallel runs agree to round-off, which a granular packing then
-    amplifies.
+    amplifies. Known gap: with dragCoupling conservative, a parcel whose
+    short move crosses a processor patch leaves its share of the carrier's
+    drag coefficient (UCoeff) in the sending processor's cell and gets no
+    correctDragVelocities() share for that fluid step.
 
     One parcel is one particle (nParticle is ignored), radius d/2.
 
