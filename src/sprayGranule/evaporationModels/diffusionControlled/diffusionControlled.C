@@ -125,13 +125,10 @@ Foam::evaporationModels::diffusionControlled::diffusionControlled
             << exit(FatalIOError);
     }
 
-    nCurvatureSmoothing_ = label
+    nCurvatureSmoothing_ = readLabelInRangeOrDefault
     (
-        readScalarInRangeOrDefault
-        (
-            coeffs, "nCurvatureSmoothing", 8, 0, true, 20, true,
-            "0 <= nCurvatureSmoothing <= 20"
-        )
+        coeffs, "nCurvatureSmoothing", 8, 0, 20,
+        "whole number 0 <= nCurvatureSmoothing <= 20"
     );
     interfaceBand_ = readScalarInRangeOrDefault
     (

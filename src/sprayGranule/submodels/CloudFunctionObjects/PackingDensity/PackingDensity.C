@@ -8,6 +8,7 @@
 #include "PackingDensity.H"
 #include "ListListOps.H"
 #include "OSspecific.H"
+#include "checkedRead.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -21,26 +22,41 @@ Foam::PackingDensity<CloudType>::PackingDensity
 :
     CloudFunctionObject<CloudType>(dict, owner, modelName, typeName),
     opts_(),
-    profile_(this->coeffDict().getOrDefault("profile", false)),
+    profile_
+    (
+        sprayGranule::readBoolOrDefault(this->coeffDict(), "profile", false)
+    ),
     minParticles_
     (
-        this->coeffDict().getCheckOrDefault
+        sprayGranule::readLabelInRangeOrDefault
         (
-            "minParticles", label(4), labelMinMax::ge(4)
+            this->coeffDict(), "minParticles", 4, 4, labelMax,
+            "whole number minParticles >= 4 (a hull needs 4 points)"
         )
     ),
     filePtr_()
 {
     const dictionary& cd = this->coeffDict();
-    opts_.shiftFactor =
-        cd.getCheckOrDefault("shiftFactor", 0.5, scalarMinMax::ge(0));
-    opts_.method = granuleGeometry::shiftMethodFromName
+    // A shift beyond a diameter (2 radii) is no hull of the granule: 1e300
+    // gave an infinite hull
+    opts_.shiftFactor = sprayGranule::readScalarInRangeOrDefault
     (
-        cd.getOrDefault<word>("shiftMethod", "normal")
+        cd, "shiftFactor", 0.5, 0, true, 2, true,
+        "0 <= shiftFactor <= 2 (hull points moved out by shiftFactor r)"
     );
-    opts_.threshold = cd.getCheckOrDefault
+    // shiftMethodFromName's own error names neither keyword nor file
+    const word method(cd.getOrDefault<word>("shiftMethod", "normal"));
+    if (method != "normal" && method != "radial")
+    {
+        FatalIOErrorInFunction(cd)
+            << "Entry 'shiftMethod' = " << method << " in dictionary "
+            << cd.name() << " is not one of (normal radial)"
+            << exit(FatalIOError);
+    }
+    opts_.method = granuleGeometry::shiftMethodFromName(method);
+    opts_.threshold = sprayGranule::readScalarInRangeOrDefault
     (
-        "threshold", 0.75, scalarMinMax(SMALL, 1 - SMALL)
+        cd, "threshold", 0.75, 0, false, 1, false, "0 < threshold < 1"
     );
 }
 

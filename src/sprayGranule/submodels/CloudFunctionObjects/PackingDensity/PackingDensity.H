@@ -45,7 +45,7 @@ Usage
 
     \table
         Property     | Description                             | Required | Default
-        shiftFactor  | outward shift of hull points in radii   | no  | 0.5
+        shiftFactor  | outward shift of hull points in radii, 0..2 | no | 0.5
         shiftMethod  | normal or radial (granuleGeometry.H)    | no  | normal
         profile      | compute shell and core (Voronoi)        | no  | false
         threshold    | dense-shell threshold (0 < t < 1)       | no  | 0.75

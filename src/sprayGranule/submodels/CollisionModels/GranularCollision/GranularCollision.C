@@ -1187,32 +1187,25 @@ Foam::GranularCollision<CloudType>::GranularCollision
     ),
     minSubSteps_
     (
-        label
+        sprayGranule::readLabelInRangeOrDefault
         (
-            sprayGranule::readScalarInRangeOrDefault
-            (
-                this->coeffDict(), "minSubSteps", 1, 1, true, labelMax, true,
-                "minSubSteps >= 1"
-            )
+            this->coeffDict(), "minSubSteps", 1, 1, labelMax,
+            "whole number minSubSteps >= 1"
         )
     ),
     maxSubSteps_
     (
-        label
+        sprayGranule::readLabelInRangeOrDefault
         (
-            sprayGranule::readScalarInRangeOrDefault
-            (
-                this->coeffDict(), "maxSubSteps", 1000000, 1, true,
-                labelMax, true, "maxSubSteps >= 1"
-            )
+            this->coeffDict(), "maxSubSteps", 1000000, 1, labelMax,
+            "whole number maxSubSteps >= 1"
         )
     ),
     adaptive_
     (
-        this->coeffDict().template lookupOrDefault<bool>
+        sprayGranule::readBoolOrDefault
         (
-            "adaptiveSubSteps",
-            false
+            this->coeffDict(), "adaptiveSubSteps", false
         )
     ),
     rayleighFraction_

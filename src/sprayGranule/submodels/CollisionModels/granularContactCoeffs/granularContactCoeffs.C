@@ -93,8 +93,9 @@ Foam::granularContactCoeffs::granularContactCoeffs(const dictionary& dict)
     (
         sprayGranule::readScalarInRangeOrDefault
         (
-            dict, "collisionResolutionSteps", 50, 1, true, GREAT, true,
-            "collisionResolutionSteps >= 1 (steps per Hertz contact time)"
+            dict, "collisionResolutionSteps", 50, 1, true, 1e6, true,
+            "1 <= collisionResolutionSteps <= 1e6 (steps per Hertz contact"
+            " time; more would overflow the sub-cycle count)"
         )
     ),
     nSubCyclesOld_(-1),

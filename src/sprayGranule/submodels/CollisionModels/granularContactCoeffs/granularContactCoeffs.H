@@ -64,7 +64,7 @@ Usage
         mu          | friction coefficient, >= 0               | yes |
         omegaWet    | wet cohesion omega_i [N/m^2], >= 0       | yes |
         omegaDry    | dry cohesion omega_o [N/m^2], >= 0       | yes |
-        collisionResolutionSteps | steps per contact, >= 1     | no  | 50
+        collisionResolutionSteps | steps per contact, 1..1e6   | no  | 50
     \endtable
 
 SourceFiles

@@ -200,10 +200,11 @@ Foam::CapillaryForce<CloudType>::CapillaryForce
     sigma_(readSigma()),
     depth_
     (
-        depthMethodNames.getOrDefault
+        sprayGranule::readEnumOrDefault
         (
-            "depth",
+            depthMethodNames,
             this->coeffs(),
+            "depth",
             depthMethod::distance
         )
     ),
@@ -221,6 +222,24 @@ Foam::CapillaryForce<CloudType>::CapillaryForce
     alphaInterpPtr_(nullptr),
     gradAlphaInterpPtr_(nullptr)
 {
+    // Used only by depth interpolated, but a misspelt scheme must not pass
+    // unnoticed until someone switches to it
+    if
+    (
+        !interpolation<scalar>::dictionaryConstructorTablePtr_->found
+        (
+            interpolationScheme_
+        )
+    )
+    {
+        FatalIOErrorInFunction(this->coeffs())
+            << "Entry 'interpolationScheme' = " << interpolationScheme_
+            << " in dictionary " << this->coeffs().name() << " is not one of "
+            << interpolation<scalar>::dictionaryConstructorTablePtr_
+               ->sortedToc()
+            << exit(FatalIOError);
+    }
+
     // Fail now, not at the first evolve(), when the field cannot be found.
     // The field itself is fetched in cacheFields: a solver may construct
     // the cloud before the VoF mixture registers alpha.
