@@ -5,16 +5,12 @@
 // (sigmaConst, createTimeStepLimits.H).
 const label curvatureSmoothing
 (
-    mixture.getOrDefault<label>("curvatureSmoothing", 0)
+    sprayGranule::readLabelInRangeOrDefault
+    (
+        mixture, "curvatureSmoothing", 0, 0, 20,
+        "whole number 0 <= curvatureSmoothing <= 20"
+    )
 );
-if (curvatureSmoothing < 0 || curvatureSmoothing > 20)
-{
-    FatalIOErrorInFunction(mixture)
-        << "Entry 'curvatureSmoothing' = " << curvatureSmoothing
-        << " in dictionary " << mixture.name() << " is out of range" << nl
-        << "    Required: 0 <= curvatureSmoothing <= 20"
-        << exit(FatalIOError);
-}
 if (curvatureSmoothing > 0 && mixture.isDict("sigma"))
 {
     FatalIOErrorInFunction(mixture)

@@ -3,10 +3,7 @@
 // or no cell left in which eq. 5 removes liquid (a haze below the band)
 evaporation->report();
 {
-    const scalar stopFraction
-    (
-        runTime.controlDict().getOrDefault<scalar>("stopAtLiquidFraction", 0)
-    );
+    const scalar stopFraction(readStopAtLiquidFraction());
     const scalar liquidFraction =
         evaporation->liquidVolume()
        /max(evaporation->initialLiquidVolume(), VSMALL);

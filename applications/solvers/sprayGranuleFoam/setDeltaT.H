@@ -22,14 +22,7 @@ if (adjustTimeStep)
         deltaTNew = min
         (
             deltaTNew,
-            evaporation->maxDeltaT
-            (
-                runTime.controlDict().getOrDefault<scalar>
-                (
-                    "maxEvaporationCo",
-                    0.1
-                )
-            )
+            evaporation->maxDeltaT(readMaxEvaporationCo())
         );
     }
 
