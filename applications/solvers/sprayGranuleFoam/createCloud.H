@@ -22,19 +22,39 @@ const word cloudName
 
 autoPtr<sprayGranuleCloud> cloudPtr;
 
-if
+IOobject cloudPropertiesIO
 (
-    IOobject
-    (
-        cloudName + "Properties",
-        runTime.constant(),
-        mesh,
-        IOobject::MUST_READ
-    ).typeHeaderOk<IOdictionary>(true)
-)
+    cloudName + "Properties",
+    runTime.constant(),
+    mesh,
+    IOobject::MUST_READ,
+    IOobject::NO_WRITE,
+    false
+);
+
+if (cloudPropertiesIO.typeHeaderOk<IOdictionary>(true))
 {
+    // Malformed positions files of manualInjection fail here, naming the
+    // file: v1912's own error for a centre outside the mesh names neither
+    // file nor particle, and an empty file would give a granule of nothing
+    sprayGranule::checkInjectionPositions
+    (
+        IOdictionary(cloudPropertiesIO),
+        alpha1
+    );
+
     Info<< "Constructing DEM cloud " << cloudName << endl;
     cloudPtr.reset(new sprayGranuleCloud(cloudName, rho, U, mu, g));
+}
+else if (runTime.controlDict().found("cloudName"))
+{
+    // Asked for by name: a typo must not run the case without particles
+    FatalIOErrorInFunction(runTime.controlDict())
+        << "Entry 'cloudName' = " << cloudName << " in dictionary "
+        << runTime.controlDict().name() << ": there is no "
+        << cloudPropertiesIO.objectPath() << nl
+        << "    Remove 'cloudName' to run without a DEM cloud."
+        << exit(FatalIOError);
 }
 else
 {
