@@ -111,7 +111,10 @@ const bool cloudForceInFaces(cloudForceIn == "faces");
 // Print the momentum of carrier and particles every step (momentumReport.H)
 const bool momentumReport
 (
-    runTime.controlDict().getOrDefault<bool>("momentumReport", false)
+    sprayGranule::readBoolOrDefault
+    (
+        runTime.controlDict(), "momentumReport", false
+    )
 );
 
 // Implicit part of the cloud's momentum source (zero without a cloud)

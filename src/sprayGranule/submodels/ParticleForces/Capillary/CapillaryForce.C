@@ -216,7 +216,7 @@ Foam::CapillaryForce<CloudType>::CapillaryForce
             "cellPoint"
         )
     ),
-    coupled_(this->coeffs().template lookupOrDefault<bool>("coupled", true)),
+    coupled_(sprayGranule::readBoolOrDefault(this->coeffs(), "coupled", true)),
     tetFieldPtr_(nullptr),
     tetFieldPointPtr_(nullptr),
     alphaInterpPtr_(nullptr),
