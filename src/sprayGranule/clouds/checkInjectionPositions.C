@@ -11,6 +11,7 @@
 #include "distributionModel.H"
 #include "Random.H"
 #include "SortableList.H"
+#include "checkedRead.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -106,7 +107,12 @@ void Foam::sprayGranule::checkInjectionPositions
         const fileName path(globalFile(runTime, name));
         const bool ignoreOutOfBounds
         (
-            d.getOrDefault<bool>("ignoreOutOfBounds", false)
+            readBoolOrDefault(d, "ignoreOutOfBounds", false)
+        );
+        // Tests that place particles in the gas on purpose say so
+        const bool requireInLiquid
+        (
+            readBoolOrDefault(d, "requireInLiquid", true)
         );
         const scalar SOI
         (
@@ -196,7 +202,7 @@ void Foam::sprayGranule::checkInjectionPositions
         }
 
         const bool injects = runTime.value() <= SOI;
-        if (injects && wet && outsideDrop.size())
+        if (injects && wet && requireInLiquid && outsideDrop.size())
         {
             OSstream& os = FatalIOError(FUNCTION_NAME, __FILE__, __LINE__, path);
             os  << outsideDrop.size() << " of " << x.size()
@@ -207,7 +213,9 @@ void Foam::sprayGranule::checkInjectionPositions
             writeSome(os, outsideDrop)
                 << " (first at " << x[outsideDrop[0]] << ")." << nl
                 << "    The particles must start in the drop (granulePack"
-                << " -radius and -centre as in setAlphaFieldDict)."
+                << " -radius and -centre as in setAlphaFieldDict), or set"
+                << " 'requireInLiquid false' in " << d.name()
+                << " for particles placed in the gas on purpose."
                 << nl << exit(FatalIOError);
         }
 

@@ -22,7 +22,9 @@ Description
       neighbour holds alpha > outsideAlpha, i.e. the centre is about a
       cell or more away from any liquid (a particle resting at the surface,
       centre within r of it, passes). A dry field (DEM-only cases) is not
-      checked;
+      checked, nor a model with 'requireInLiquid false' (optional, default
+      true; particles placed in the gas on purpose, e.g. validation/momentum's
+      sphere of particles around a flat surface);
     - overlapping particles: centres i, j closer than
       (1 - maxOverlap)(d_i + d_j)/2, d the smallest diameter the
       injector's sizeDistribution can draw (a pair that overlaps by more
