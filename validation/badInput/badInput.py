@@ -102,8 +102,14 @@ def setup_surface_temperature(case):
     foam_dict(case, ev, "-entry", "diffusionControlledCoeffs.surfaceTemperature", "-set", "330")
 
 
+def setup_stability(case):
+    """An empty stabilityChecks dictionary (its entries are optional)"""
+    foam_dict(case, "system/controlDict", "-entry", "stabilityChecks", "-set", "{}")
+
+
 SETUPS = {
     "base": lambda case: None,
+    "stability": setup_stability,
     "pair": setup_pair,
     "pairWall": setup_pair_wall,
     "engineWalls": setup_engine_walls,

@@ -9,7 +9,7 @@
 //     {
 //         maxOverlap          0.2;    // largest overlap h/r_min of a pair
 //         maxParticleSpeed    100;    // [m/s]
-//         alphaTolerance      1e-6;   // alpha within [-tol, 1 + tol]
+//         alphaTolerance      1e-6;   // alpha within [-tol, 1 + tol], tol > 0
 //     }
 //
 // Why these limits: Hertz's law (eq. 7) and the intersection-area cohesion
@@ -52,7 +52,8 @@
     );
     const scalar alphaTolerance = limit
     (
-        "alphaTolerance", 1e-6, 0, true, 1, "0 <= alphaTolerance <= 1"
+        // > 0: alpha's round-off alone passes 1 by ~1e-15
+        "alphaTolerance", 1e-6, 0, false, 1, "0 < alphaTolerance <= 1"
     );
     const word where
     (
