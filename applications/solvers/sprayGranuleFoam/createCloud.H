@@ -83,29 +83,22 @@ volVectorField cloudForce
 // 'massWeighted' (spread by mass over the cell and its face neighbours)
 const word cloudCoupling
 (
-    runTime.controlDict().getOrDefault<word>("cloudCoupling", "massWeighted")
+    sprayGranule::readChoiceOrDefault
+    (
+        runTime.controlDict(), "cloudCoupling", {"cell", "massWeighted"},
+        "massWeighted"
+    )
 );
-if (cloudCoupling != "cell" && cloudCoupling != "massWeighted")
-{
-    FatalIOErrorInFunction(runTime.controlDict())
-        << "Entry 'cloudCoupling' = " << cloudCoupling << " in dictionary "
-        << runTime.controlDict().name() << " is not one of"
-        << " (cell massWeighted)" << exit(FatalIOError);
-}
 const bool cloudCouplingSpread(cloudCoupling == "massWeighted");
 
 // Where the particles' reaction enters the momentum balance (evolveCloud.H)
 const word cloudForceIn
 (
-    runTime.controlDict().getOrDefault<word>("cloudForceIn", "faces")
+    sprayGranule::readChoiceOrDefault
+    (
+        runTime.controlDict(), "cloudForceIn", {"cells", "faces"}, "faces"
+    )
 );
-if (cloudForceIn != "cells" && cloudForceIn != "faces")
-{
-    FatalIOErrorInFunction(runTime.controlDict())
-        << "Entry 'cloudForceIn' = " << cloudForceIn << " in dictionary "
-        << runTime.controlDict().name() << " is not one of"
-        << " (cells faces)" << exit(FatalIOError);
-}
 const bool cloudForceInFaces(cloudForceIn == "faces");
 
 // Print the momentum of carrier and particles every step (momentumReport.H)

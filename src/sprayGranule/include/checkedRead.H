@@ -212,6 +212,52 @@ inline bool readBoolOrDefault
 }
 
 
+//- The single word (or string) an entry holds; empty otherwise
+inline word entryWord(const entry* ePtr)
+{
+    const token* t = firstToken(ePtr);
+    if (t && ePtr->stream().size() == 1)
+    {
+        if (t->isWord())
+        {
+            return t->wordToken();
+        }
+        if (t->isString())
+        {
+            return word(t->stringToken());
+        }
+    }
+    return word::null;
+}
+
+
+//- Optional choice among a few words with a default; an entry that is not
+//  one of them is a FatalIOError naming the keyword, the file and the list
+inline word readChoiceOrDefault
+(
+    const dictionary& dict,
+    const word& keyword,
+    const wordList& choices,
+    const word& deflt
+)
+{
+    const entry* ePtr = dict.findEntry(keyword, keyType::LITERAL);
+    if (!ePtr)
+    {
+        return deflt;
+    }
+    const word w(entryWord(ePtr));
+    if (w.empty() || !choices.found(w))
+    {
+        OSstream& os = FatalIOErrorInFunction(dict);
+        os  << "Entry '" << keyword << "' in dictionary " << dict.name()
+            << " is not one of " << choices;
+        writeFound(os, ePtr) << nl << exit(FatalIOError);
+    }
+    return w;
+}
+
+
 //- Optional enumeration with a default. v1912's Enum::getOrDefault says
 //  "x is not in enumeration" without the keyword; this names it.
 template<class EnumType>
@@ -228,19 +274,7 @@ inline EnumType readEnumOrDefault
     {
         return deflt;
     }
-    word w;
-    const token* t = firstToken(ePtr);
-    if (t && ePtr->stream().size() == 1)
-    {
-        if (t->isWord())
-        {
-            w = t->wordToken();
-        }
-        else if (t->isString())
-        {
-            w = word(t->stringToken());
-        }
-    }
+    const word w(entryWord(ePtr));
     if (w.empty() || !names.found(w))
     {
         OSstream& os = FatalIOErrorInFunction(dict);

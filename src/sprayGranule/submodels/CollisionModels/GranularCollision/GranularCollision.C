@@ -24,69 +24,29 @@
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 template<class CloudType>
-bool Foam::GranularCollision<CloudType>::readCapillaryUpdate
-(
-    const dictionary& coeffDict
-)
-{
-    const word mode
-    (
-        coeffDict.template lookupOrDefault<word>("capillaryUpdate", "linear")
-    );
-    if (mode != "linear" && mode != "frozen")
-    {
-        FatalIOErrorInFunction(coeffDict)
-            << "capillaryUpdate " << mode << " in dictionary "
-            << coeffDict.name() << ": expected linear or frozen"
-            << exit(FatalIOError);
-    }
-    return mode == "linear";
-}
-
-
-template<class CloudType>
-bool Foam::GranularCollision<CloudType>::readDragCoupling
-(
-    const dictionary& coeffDict
-)
-{
-    const word mode
-    (
-        coeffDict.template lookupOrDefault<word>
-        (
-            "dragCoupling",
-            "conservative"
-        )
-    );
-    if (mode != "conservative" && mode != "stock")
-    {
-        FatalIOErrorInFunction(coeffDict)
-            << "dragCoupling " << mode << " in dictionary "
-            << coeffDict.name() << ": expected conservative or stock"
-            << exit(FatalIOError);
-    }
-    return mode == "conservative";
-}
-
-
-template<class CloudType>
-void Foam::GranularCollision<CloudType>::findCapillaryForce() const
+const Foam::CapillaryForce<typename CloudType::kinematicCloudType>*
+Foam::GranularCollision<CloudType>::findCapillaryForce() const
 {
     capSigma_ = 0;
     capTheta_ = 0;
+    capCoupled_ = 0;
     const auto& forces = this->owner().forces();
     forAll(forces, fi)
     {
         const auto* capPtr =
-            dynamic_cast<const CapillaryForce<typename CloudType::kinematicCloudType>*>(&forces[fi]);
+            dynamic_cast
+            <
+                const CapillaryForce<typename CloudType::kinematicCloudType>*
+            >(&forces[fi]);
         if (capPtr)
         {
             capSigma_ = capPtr->sigma();
             capTheta_ = capPtr->theta();
             capCoupled_ = capPtr->coupled() ? 1 : 0;
-            return;
+            return capPtr;
         }
     }
+    return nullptr;
 }
 
 
@@ -1218,8 +1178,22 @@ Foam::GranularCollision<CloudType>::GranularCollision
     ),
     vnMax_(0),
     started_(false),
-    dragConservative_(readDragCoupling(this->coeffDict())),
-    capillaryLinear_(readCapillaryUpdate(this->coeffDict())),
+    dragConservative_
+    (
+        sprayGranule::readChoiceOrDefault
+        (
+            this->coeffDict(), "dragCoupling", {"conservative", "stock"},
+            "conservative"
+        ) == "conservative"
+    ),
+    capillaryLinear_
+    (
+        sprayGranule::readChoiceOrDefault
+        (
+            this->coeffDict(), "capillaryUpdate", {"linear", "frozen"},
+            "linear"
+        ) == "linear"
+    ),
     capSigma_(0),
     capTheta_(0),
     capCoupled_(0),
@@ -1318,18 +1292,10 @@ Foam::label Foam::GranularCollision<CloudType>::nSubCycles() const
     typename parcelType::trackingData td(cloud);
     const scalar deltaT = cloud.db().time().deltaTValue();
 
-    findCapillaryForce();
-    const CapillaryForce<typename CloudType::kinematicCloudType>* capPtr = nullptr;
-    if (capSigma_ > 0 && capillaryLinear_)
-    {
-        const auto& forces = cloud.forces();
-        forAll(forces, fi)
-        {
-            capPtr =
-                dynamic_cast<const CapillaryForce<typename CloudType::kinematicCloudType>*>(&forces[fi]);
-            if (capPtr) break;
-        }
-    }
+    // The capillary force's surface is recorded only when the sub-steps
+    // move the force with the particle (capillaryUpdate linear)
+    const auto* capForcePtr = findCapillaryForce();
+    const auto* capPtr = capillaryLinear_ ? capForcePtr : nullptr;
 
     for (parcelType& p : cloud)
     {

@@ -188,6 +188,8 @@ SourceFiles
 namespace Foam
 {
 
+template<class CloudType> class CapillaryForce;
+
 /*---------------------------------------------------------------------------*\
                       Class GranularCollision Declaration
 \*---------------------------------------------------------------------------*/
@@ -516,15 +518,10 @@ class GranularCollision
             contactLaws::contactForce& cf
         ) const;
 
-        //- dragCoupling: conservative (true, default) or stock (false)
-        static bool readDragCoupling(const dictionary& coeffDict);
-
-        //- capillaryUpdate: linear (true, default) or frozen (false)
-        static bool readCapillaryUpdate(const dictionary& coeffDict);
-
-        //- Find the cloud's capillary force: its sigma and Theta
-        //  (capSigma_ = 0 without one)
-        void findCapillaryForce() const;
+        //- The cloud's capillary force (nullptr without one); sets
+        //  capSigma_, capTheta_ and capCoupled_ (capSigma_ = 0 without one)
+        const CapillaryForce<typename CloudType::kinematicCloudType>*
+        findCapillaryForce() const;
 
         //- The change of the capillary force of particle i since the
         //  start of the fluid step, at its current position x_[i] against
