@@ -87,6 +87,10 @@ def granule(c):
     s = latest_summary(c)
     nan = float("nan")
     g["packing"] = s["packingDensity"] if s else nan
+    # the largest cluster of touching particles: the granule without the
+    # particles that came off it (granuleAnalysis -clusterTolerance)
+    g["packingCluster"] = s.get("packingDensityCluster", nan) if s else nan
+    g["nCluster"] = s.get("nCluster", nan) if s else nan
     g["outerRadius"] = s["outerRadius"] if s else nan
     g["coreRadius"] = s["coreRadius"] if s else nan
     g["shellThickness"] = s["shellThickness"] if s else nan
@@ -94,6 +98,10 @@ def granule(c):
     # hull's volume (the outer radius is set by the one outermost particle)
     g["l"] = (6 * s["hullVolume"] / math.pi) ** (1 / 3) if s else nan
     g["x"] = g["omegaI"] * g["l"] / g["sigma"]
+    # the cluster's hull volume from its density (equal particles)
+    g["lCluster"] = ((6 * s["particleVolume"] * g["nCluster"] / s["nParticles"] / g["packingCluster"] / math.pi)
+                     ** (1 / 3)) if s and g["packingCluster"] > 0 else nan
+    g["xCluster"] = g["omegaI"] * g["lCluster"] / g["sigma"]
     h = packing_history(c)
     if h:
         tp, pp, vp = max(h, key=lambda r: r[1])
@@ -134,7 +142,7 @@ def main():
 
     # --- per-granule table
     cols = ["name", "size", "omegaO", "ratio", "omegaI", "sigma", "sigmaFactor", "seed",
-            "packing", "packingPeak", "tPeak", "outerRadius", "coreRadius", "shellThickness",
+            "packing", "packingCluster", "nCluster", "packingPeak", "tPeak", "outerRadius", "coreRadius", "shellThickness",
             "l", "x", "lPeak", "xPeak", "nParticles", "nLost", "liquidLeft", "tEnd", "runtime", "cpu", "exit"]
     with open("granules.csv", "w") as f:
         f.write(",".join(cols) + "\n")
@@ -156,7 +164,8 @@ def main():
         status |= (not ok) and not info
 
     for g in gs:
-        for q, k, u in (("packing", "packing", "-"), ("packingPeak", "packingPeak", "-"),
+        for q, k, u in (("packing", "packing", "-"), ("packingCluster", "packingCluster", "-"),
+                        ("packingPeak", "packingPeak", "-"),
                         ("shellThickness", "shellThickness", "m"), ("coreRadius", "coreRadius", "m"),
                         ("outerRadius", "outerRadius", "m")):
             rows.append(("%s_%s" % (q, g["name"]), g[k], "", u, g["runtime"]))
@@ -184,9 +193,10 @@ def main():
 
     def trends(key, info):
         """The paper's findings on the density 'key' ('packing': the dry
-        granule, targets; 'packingPeak': the densest state while drying,
-        INFO lines and rows without a target)"""
-        sfx = "" if key == "packing" else "_peak"
+        granule, targets; 'packingPeak': the densest state while drying, and
+        'packingCluster': the dry granule's largest cluster of touching
+        particles, INFO lines and rows without a target)"""
+        sfx = {"packing": "", "packingPeak": "_peak", "packingCluster": "_cluster"}[key]
         # --- section 3.1: packing falls with omega_i/omega_o for each omega_o
         for wo in omegaOs:
             gg = sel(wo, 1.0)
@@ -232,7 +242,7 @@ def main():
 
         # --- fig. 10: packing against omega_i l / sigma, f = a log(x) + b;
         # omega_i = 0 (x = 0) has no logarithm: left out of the fit
-        xk = "x" if key == "packing" else "xPeak"
+        xk = {"packing": "x", "packingPeak": "xPeak", "packingCluster": "xCluster"}[key]
         pos = [g for g in main_gs if g[xk] > 0]
         if len(pos) < 3:
             return None
@@ -251,6 +261,7 @@ def main():
 
     fit = trends("packing", False)
     fitPeak = trends("packingPeak", True)
+    trends("packingCluster", True)
     # run-to-run scatter: a granule packed from another seed against seed 1
     for g in gs:
         if g["seed"] == 1:

@@ -101,6 +101,17 @@ const word cloudForceIn
 );
 const bool cloudForceInFaces(cloudForceIn == "faces");
 
+// 'cloudCouplingTorque yes' (default): the reactions keep the moment they
+// have about their cells' centres (engine only: couplingTorque.H); the cell
+// average alone spins a drying granule with its drop up to 1000 rad/s
+const bool cloudCouplingTorque
+(
+    sprayGranule::readBoolOrDefault
+    (
+        runTime.controlDict(), "cloudCouplingTorque", true
+    )
+);
+
 // Print the momentum of carrier and particles every step (momentumReport.H)
 const bool momentumReport
 (

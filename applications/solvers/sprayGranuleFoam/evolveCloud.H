@@ -44,6 +44,28 @@ if (cloudPtr.valid())
     cloudForce.correctBoundaryConditions();
     cloudSU.ref().source() += cloud.UTrans().field()/dtCloud;
 
+    // The moment the reactions have about their cells' centres (the
+    // engine's <cloud>:UTransMoment), which the cell average and the
+    // spreading below would lose: a couple over each cell's neighbourhood
+    // restores it (couplingTorque.H)
+    tmp<volVectorField> tCouple;
+    if (cloudCouplingTorque)
+    {
+        const auto* momentPtr =
+            mesh.findObject<volVectorField::Internal>
+            (
+                cloud.name() + ":UTransMoment"
+            );
+        if (momentPtr)
+        {
+            tCouple = sprayGranule::couplingCouple
+            (
+                cloudForce, momentPtr->field()/dtCloud, rho,
+                cloudCouplingSpread
+            );
+        }
+    }
+
     // Eq. 11 puts the reaction in the particle's own cell; 'massWeighted'
     // spreads it by mass over the cell and its face neighbours (total kept),
     // so the reaction of a capillary force lands on the liquid, not on a
@@ -51,6 +73,10 @@ if (cloudPtr.valid())
     if (cloudCouplingSpread)
     {
         cloudForce = sprayGranule::massWeightedSpread(cloudForce, rho);
+    }
+    if (tCouple.valid())
+    {
+        cloudForce += tCouple();
     }
 
     // 'cloudForceIn faces' (default): the reaction in the body-force flux

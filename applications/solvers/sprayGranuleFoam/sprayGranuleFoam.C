@@ -38,6 +38,7 @@ Description
 #include "evaporationModel.H"
 #include "interfaceCurvature.H"
 #include "massWeightedSpread.H"
+#include "couplingTorque.H"
 #include "checkInjectionPositions.H"
 #include "checkedRead.H"
 #include <chrono>

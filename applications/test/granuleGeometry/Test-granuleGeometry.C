@@ -17,6 +17,10 @@ Description
       and the cells clipped by the hull tile it exactly;
     - a hollow shell of known radii: the shell and core extents within one
       particle diameter; a full ball: no core;
+    - the largest cluster of touching particles: a touching simple-cubic
+      ball is one cluster; stragglers, a pair and a gap of 3 % (beyond the
+      2 % tolerance) are left out; the cluster's hull density is the
+      ball's, while one straggler 3 radii out lowers that of all;
     - the packing generator: 30 vol% of 20 um particles in a 500 um drop,
       no overlap, reproducible from its seed, FatalError above 0.64.
 
@@ -175,6 +179,71 @@ TEST(packingDensity, fccFiniteSizeBias)
     const scalarField bias = latticeBias("fcc", pi/(3*Foam::sqrt(2.0)));
     EXPECT_LT(mag(bias.last()), 0.3*mag(bias.first()));
     EXPECT_LT(mag(bias.last()), 0.02);
+}
+
+
+TEST(cluster, latticeBallWithStragglers)
+{
+    // A simple-cubic ball of touching unit spheres (spacing = d = 1)
+    pointField x;
+    scalarField r;
+    makeBall("sc", 6, 1, x, r);
+    const label nBall = x.size();
+    const labelList ball(largestCluster(x, r));
+    ASSERT_EQ(ball.size(), nBall);
+
+    const scalar phiBall = packingDensity(x, r).density;
+
+    // Off the ball: a lone sphere 3 ball radii out, a touching pair further
+    // out, and a sphere 3 % of a contact distance off the ball's +x pole
+    scalar xMax = -GREAT;
+    label pole = 0;
+    forAll(x, i)
+    {
+        if (x[i].x() > xMax + SMALL)
+        {
+            xMax = x[i].x();
+            pole = i;
+        }
+    }
+    const point pPole(x[pole]);
+    DynamicList<point> xs(x);
+    DynamicList<scalar> rs(r);
+    xs.append(point(18, 0, 0)); rs.append(0.5);
+    xs.append(point(0, 30, 0)); rs.append(0.5);
+    xs.append(point(0, 31, 0)); rs.append(0.5);
+    xs.append(pPole + vector(1.03, 0, 0)); rs.append(0.5);
+    const pointField xAll(xs);
+    const scalarField rAll(rs);
+
+    const labelList c(largestCluster(xAll, rAll, 0.02));
+    EXPECT_EQ(c.size(), nBall);
+    EXPECT_EQ(c.last(), nBall - 1);
+
+    // A larger tolerance takes the near one in
+    EXPECT_EQ(largestCluster(xAll, rAll, 0.05).size(), nBall + 1);
+
+    // The cluster is the ball; all particles' hull is inflated
+    const scalar phiCluster = packingDensity
+    (
+        pointField(xAll, c), scalarField(rAll, c)
+    ).density;
+    const scalar phiAll = packingDensity(xAll, rAll).density;
+    EXPECT_NEAR(phiCluster, phiBall, 1e-12);
+    EXPECT_LT(phiAll, 0.8*phiBall);
+    Info<< "cluster: ball " << nBall << " phi " << phiBall << ", with "
+        << "stragglers phi(all) " << phiAll << ", phi(cluster) "
+        << phiCluster << nl;
+}
+
+
+TEST(cluster, emptyAndTwoApart)
+{
+    EXPECT_EQ(largestCluster(pointField(), scalarField()).size(), 0);
+    // Two apart: either is a largest cluster of one
+    const pointField x({point(0, 0, 0), point(5, 0, 0)});
+    const scalarField r(2, 0.5);
+    EXPECT_EQ(largestCluster(x, r).size(), 1);
 }
 
 

@@ -21,7 +21,10 @@ Description
     granulePack output (constant/<name>, constant/<name>Diameters) instead.
 
     Writes, per time, in postProcessing/granuleAnalysis/<time>/:
-        summary.csv    N, packing density, hull volume, shell and core
+        summary.csv    N, packing density, hull volume, shell and core, and
+                       the packing density of the largest cluster of
+                       touching particles (the granule without the ones
+                       that came off it; -clusterTolerance)
         profile.csv    shell radii, count, solid fraction, porosity
         particles.csv  per particle: radius from the centre, d, Voronoi
                        volume, local solid fraction, local porosity, wall cut
@@ -42,7 +45,8 @@ Usage
     granuleAnalysis [-latestTime | -time '0.1:0.2'] [-parallel]
         [-cloud kinematicCloud] [-shift 0.5] [-shiftMethod normal]
         [-wall hull] [-width <m>] [-threshold 0.75] [-minCount 10]
-        [-includeBoundary] [-positions <name>] [-noPlot]
+        [-includeBoundary] [-clusterTolerance 0.02] [-positions <name>]
+        [-noPlot]
     \endverbatim
 
 \*---------------------------------------------------------------------------*/
@@ -77,6 +81,11 @@ struct granuleCase
     scalarField d;
     granuleGeometry::analysisResult res;
     scalar runTimeSec = 0;
+
+    //- The largest cluster of touching particles and its packing density
+    //  (granuleGeometry::largestCluster)
+    label nCluster = 0;
+    scalar clusterDensity = 0;
 };
 
 
@@ -150,7 +159,8 @@ void writeSummary
     os  << "time,nParticles,packingDensity,particleVolume,hullVolume,"
         << "shiftFactor,shiftMethod,wall,shellWidth,threshold,phiRef,"
         << "outerRadius,coreRadius,shellThickness,nBoundaryCells,"
-        << "meanLocalSolidFraction,centreX,centreY,centreZ,runtime_s" << nl;
+        << "meanLocalSolidFraction,centreX,centreY,centreZ,runtime_s,"
+        << "nCluster,packingDensityCluster,clusterTolerance" << nl;
 
     // Mean of V_p/V_voronoi over interior cells
     scalar meanPhi = 0;
@@ -177,7 +187,8 @@ void writeSummary
         << r.extents.coreRadius << ',' << r.extents.shellThickness << ','
         << r.cells.nBoundary << ',' << meanPhi << ','
         << c.x() << ',' << c.y() << ',' << c.z() << ','
-        << g.runTimeSec << nl;
+        << g.runTimeSec << ',' << g.nCluster << ',' << g.clusterDensity << ','
+        << opts.clusterTolerance << nl;
 }
 
 
@@ -303,6 +314,12 @@ int main(int argc, char *argv[])
         "Analyse constant/<name> and constant/<name>Diameters (granulePack)"
         " instead of a cloud"
     );
+    argList::addOption
+    (
+        "clusterTolerance", "f",
+        "Particles touch (largest cluster) when their gap is below f times"
+        " the sum of their radii (default 0.02)"
+    );
     argList::addBoolOption("noPlot", "Do not make the PNG plots");
 
     #include "setRootCase.H"
@@ -326,6 +343,7 @@ int main(int argc, char *argv[])
     opts.threshold = args.getOrDefault<scalar>("threshold", 0.75);
     opts.minCount = args.getOrDefault<label>("minCount", 10);
     opts.includeBoundary = args.found("includeBoundary");
+    opts.clusterTolerance = args.getOrDefault<scalar>("clusterTolerance", 0.02);
     if (opts.shiftFactor < 0 || opts.threshold <= 0 || opts.threshold >= 1)
     {
         FatalErrorInFunction
@@ -468,6 +486,22 @@ int main(int argc, char *argv[])
         clockTime timer;
         const scalarField radii(0.5*g.d);
         g.res = granuleGeometry::analyse(g.x, radii, opts);
+
+        // The granule without the particles that came off it
+        const labelList members
+        (
+            granuleGeometry::largestCluster(g.x, radii, opts.clusterTolerance)
+        );
+        g.nCluster = members.size();
+        g.clusterDensity = 0;
+        if (members.size() >= 4)
+        {
+            g.clusterDensity = granuleGeometry::packingDensity
+            (
+                pointField(g.x, members), scalarField(radii, members),
+                opts.shiftFactor, opts.method
+            ).density;
+        }
         g.runTimeSec = timer.elapsedTime();
 
         Info<< g.name << ": N " << g.x.size()
@@ -475,6 +509,10 @@ int main(int argc, char *argv[])
             << " (hull " << g.res.packing.hullVolume << " m^3, shift "
             << opts.shiftFactor << " r "
             << granuleGeometry::shiftMethodName(opts.method) << ")" << nl
+            << "    largest cluster of touching particles (gap < "
+            << opts.clusterTolerance << " of the contact distance): "
+            << g.nCluster << " of " << g.x.size() << ", packing density "
+            << g.clusterDensity << nl
             << "    outer radius " << g.res.extents.outerRadius
             << ", core radius " << g.res.extents.coreRadius
             << ", shell thickness " << g.res.extents.shellThickness

@@ -46,6 +46,29 @@ Foam::tmp<Foam::Field<Type>> Foam::sprayGranule::neighbourhoodSum
 }
 
 
+Foam::tmp<Foam::volScalarField> Foam::sprayGranule::cellMass
+(
+    const volScalarField& rho,
+    const word& name
+)
+{
+    const fvMesh& mesh = rho.mesh();
+    tmp<volScalarField> tm
+    (
+        new volScalarField
+        (
+            IOobject(name, mesh.time().timeName(), mesh),
+            mesh,
+            dimensionedScalar(dimMass, Zero),
+            extrapolatedCalculatedFvPatchScalarField::typeName
+        )
+    );
+    tm.ref().primitiveFieldRef() = rho.primitiveField()*mesh.V().field();
+    tm.ref().correctBoundaryConditions();
+    return tm;
+}
+
+
 Foam::tmp<Foam::volVectorField> Foam::sprayGranule::massWeightedSpread
 (
     const volVectorField& f,
@@ -56,15 +79,8 @@ Foam::tmp<Foam::volVectorField> Foam::sprayGranule::massWeightedSpread
     const scalarField& V = mesh.V().field();
 
     // Cell masses, with coupled neighbours' values on processor patches
-    volScalarField m
-    (
-        IOobject("spreadMass", mesh.time().timeName(), mesh),
-        mesh,
-        dimensionedScalar(dimMass, Zero),
-        extrapolatedCalculatedFvPatchScalarField::typeName
-    );
-    m.primitiveFieldRef() = rho.primitiveField()*V;
-    m.correctBoundaryConditions();
+    const tmp<volScalarField> tm(cellMass(rho, "spreadMass"));
+    const volScalarField& m = tm();
 
     // Force per unit of neighbourhood mass, G_i = F_i/S_i
     volVectorField G

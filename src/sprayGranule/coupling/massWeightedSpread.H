@@ -46,6 +46,10 @@ tmp<Field<Type>> neighbourhoodSum
     const GeometricField<Type, fvPatchField, volMesh>& vf
 );
 
+//- The cell masses rho V, with the neighbours' values on coupled patches
+//  (processor, cyclic) for the neighbourhood sums
+tmp<volScalarField> cellMass(const volScalarField& rho, const word& name);
+
 //- Spread the force density f [N/m^3] by mass over each cell and its face
 //  neighbours, keeping the total force; returns the new force density
 tmp<volVectorField> massWeightedSpread

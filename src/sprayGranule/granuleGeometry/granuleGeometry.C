@@ -13,6 +13,10 @@ Description
 #include "mathematicalConstants.H"
 #include "error.H"
 
+#include <array>
+#include <cmath>
+#include <unordered_map>
+
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
 Foam::granuleGeometry::shiftMethod
@@ -191,6 +195,127 @@ Foam::granuleGeometry::analysisResult Foam::granuleGeometry::analyse
     );
 
     return res;
+}
+
+
+
+
+// * * * * * * * * * * * * * * * * * Clusters  * * * * * * * * * * * * * * * //
+
+Foam::labelList Foam::granuleGeometry::largestCluster
+(
+    const UList<point>& centres,
+    const UList<scalar>& radii,
+    const scalar tolerance
+)
+{
+    const label n = centres.size();
+    if (n == 0)
+    {
+        return labelList();
+    }
+    if (tolerance < 0)
+    {
+        FatalErrorInFunction
+            << "The contact tolerance must be >= 0, got " << tolerance
+            << exit(FatalError);
+    }
+
+    // Bins of the largest contact distance: touching pairs lie in the same
+    // or adjacent bins
+    const scalar bin = 2*(1 + tolerance)*max(max(radii), VSMALL);
+    typedef std::array<long, 3> binKey;
+    struct binHash
+    {
+        size_t operator()(const binKey& k) const
+        {
+            return size_t(k[0]*73856093L ^ k[1]*19349663L ^ k[2]*83492791L);
+        }
+    };
+    std::unordered_map<binKey, DynamicList<label>, binHash> bins;
+    List<binKey> keyOf(n);
+    forAll(centres, i)
+    {
+        binKey k;
+        for (direction d = 0; d < 3; ++d)
+        {
+            k[d] = long(std::floor(centres[i][d]/bin));
+        }
+        keyOf[i] = k;
+        bins[k].append(i);
+    }
+
+    // Union-find with path halving
+    labelList parent(identity(n));
+    const auto find = [&parent](label a)
+    {
+        while (parent[a] != a)
+        {
+            parent[a] = parent[parent[a]];
+            a = parent[a];
+        }
+        return a;
+    };
+
+    forAll(centres, i)
+    {
+        const binKey& k = keyOf[i];
+        for (long dx = -1; dx <= 1; ++dx)
+        for (long dy = -1; dy <= 1; ++dy)
+        for (long dz = -1; dz <= 1; ++dz)
+        {
+            const auto it = bins.find(binKey{k[0] + dx, k[1] + dy, k[2] + dz});
+            if (it == bins.end())
+            {
+                continue;
+            }
+            for (const label j : it->second)
+            {
+                if (j <= i)
+                {
+                    continue;
+                }
+                const scalar reach = (1 + tolerance)*(radii[i] + radii[j]);
+                if (magSqr(centres[i] - centres[j]) < sqr(reach))
+                {
+                    const label a = find(i);
+                    const label b = find(j);
+                    if (a != b)
+                    {
+                        parent[a] = b;
+                    }
+                }
+            }
+        }
+    }
+
+    labelList size(n, Zero);
+    forAll(centres, i)
+    {
+        ++size[find(i)];
+    }
+    // The largest cluster (ties: the one whose root comes first)
+    label best = 0;
+    label bestSize = 0;
+    forAll(size, r)
+    {
+        if (size[r] > bestSize)
+        {
+            bestSize = size[r];
+            best = r;
+        }
+    }
+
+    labelList members(bestSize);
+    label m = 0;
+    forAll(centres, i)
+    {
+        if (find(i) == best)
+        {
+            members[m++] = i;
+        }
+    }
+    return members;
 }
 
 

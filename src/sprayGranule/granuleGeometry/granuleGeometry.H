@@ -170,6 +170,21 @@ packingResult packingDensity
 );
 
 
+//- The largest cluster of touching particles: i and j touch when
+//  |x_i - x_j| < (1 + tolerance)(r_i + r_j); clusters are the connected
+//  components of that relation. Returns the members' indices (ascending).
+//  Why: a particle that has come off the granule (it has no contact left,
+//  so no cohesion holds it) is not part of "the granule" whose hull the
+//  paper takes, but a single one 300 um out doubles the hull. The packing
+//  density of this cluster is reported next to that of all particles.
+labelList largestCluster
+(
+    const UList<point>& centres,
+    const UList<scalar>& radii,
+    const scalar tolerance = 0.02
+);
+
+
 //- Voronoi cell of each particle
 struct voronoiResult
 {
@@ -268,6 +283,9 @@ struct analysisOptions
 
     //- Count wall-cut (boundary) cells in the profile
     bool includeBoundary = false;
+
+    //- Touching within this fraction of r_i + r_j (largestCluster) [-]
+    scalar clusterTolerance = 0.02;
 };
 
 //- Everything the analysis finds for one granule

@@ -58,6 +58,11 @@ Foam::PackingDensity<CloudType>::PackingDensity
     (
         cd, "threshold", 0.75, 0, false, 1, false, "0 < threshold < 1"
     );
+    opts_.clusterTolerance = sprayGranule::readScalarInRangeOrDefault
+    (
+        cd, "clusterTolerance", 0.02, 0, true, 1, true,
+        "0 <= clusterTolerance <= 1 (touching: gap below it times r_i + r_j)"
+    );
 }
 
 
@@ -139,7 +144,8 @@ void Foam::PackingDensity<CloudType>::write()
         {
             filePtr_()
                 << "# time N packingDensity hullVolume particleVolume"
-                << " outerRadius coreRadius shellThickness" << nl
+                << " outerRadius coreRadius shellThickness"
+                << " nCluster packingDensityCluster" << nl
                 << "# shiftFactor " << opts_.shiftFactor << " shiftMethod "
                 << granuleGeometry::shiftMethodName(opts_.method)
                 << " threshold " << opts_.threshold << nl;
@@ -170,14 +176,33 @@ void Foam::PackingDensity<CloudType>::write()
         shell = outer;
     }
 
+    // The largest cluster of touching particles: the granule without the
+    // particles that came off it (meaningful once dry: while wet, the
+    // suspension's particles float apart and are not in it)
+    const labelList members
+    (
+        granuleGeometry::largestCluster(x, radii, opts_.clusterTolerance)
+    );
+    scalar clusterDensity = 0;
+    if (members.size() >= 4)
+    {
+        clusterDensity = granuleGeometry::packingDensity
+        (
+            pointField(x, members), scalarField(radii, members),
+            opts_.shiftFactor, opts_.method
+        ).density;
+    }
+
     const scalar t = cloud.db().time().value();
     filePtr_()
         << t << ' ' << x.size() << ' ' << pack.density << ' '
         << pack.hullVolume << ' ' << pack.particleVolume << ' '
-        << outer << ' ' << core << ' ' << shell << endl;
+        << outer << ' ' << core << ' ' << shell << ' '
+        << members.size() << ' ' << clusterDensity << endl;
 
     Info<< "    " << this->modelName() << ": N " << x.size()
-        << " packing density " << pack.density << nl;
+        << " packing density " << pack.density << ", largest cluster "
+        << members.size() << " packing density " << clusterDensity << nl;
 }
 
 

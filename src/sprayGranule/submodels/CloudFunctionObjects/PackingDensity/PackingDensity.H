@@ -21,6 +21,12 @@ Description
     writes; the other ranks only send. Fewer than minParticles parcels (for
     instance before the injection): the row is skipped.
 
+    The last two columns are the largest cluster of touching particles
+    (granuleGeometry::largestCluster: |x_i - x_j| < (1 + clusterTolerance)
+    (r_i + r_j)) and its packing density: the granule without the particles
+    that came off it, meaningful once the granule is dry (the particles of
+    the wet suspension float apart).
+
     Output: postProcessing/lagrangian/<cloud>/<name>/packingDensity.dat,
     one row per write time (appended on a restart):
         time N packingDensity hullVolume particleVolume outerRadius
@@ -49,6 +55,7 @@ Usage
         shiftMethod  | normal or radial (granuleGeometry.H)    | no  | normal
         profile      | compute shell and core (Voronoi)        | no  | false
         threshold    | dense-shell threshold (0 < t < 1)       | no  | 0.75
+        clusterTolerance | touching (largest cluster): gap < f (r_i + r_j) | no | 0.02
         minParticles | fewest parcels for a row                | no  | 4
     \endtable
 

@@ -24,6 +24,35 @@
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 template<class CloudType>
+Foam::vectorField&
+Foam::GranularCollision<CloudType>::uTransMoment() const
+{
+    typedef DimensionedField<vector, volMesh> momentField;
+    const fvMesh& mesh = this->owner().mesh();
+    const word name(this->owner().name() + ":UTransMoment");
+    momentField* ptr = mesh.template getObjectPtr<momentField>(name);
+    if (!ptr)
+    {
+        ptr = new momentField
+        (
+            IOobject
+            (
+                name,
+                mesh.time().timeName(),
+                mesh,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE
+            ),
+            mesh,
+            dimensionedVector(dimMass*dimArea/dimTime, Zero)
+        );
+        ptr->store();
+    }
+    return ptr->field();
+}
+
+
+template<class CloudType>
 const Foam::CapillaryForce<typename CloudType::kinematicCloudType>*
 Foam::GranularCollision<CloudType>::findCapillaryForce() const
 {
@@ -508,8 +537,11 @@ void Foam::GranularCollision<CloudType>::transferParcels
                     }
                     if (coupled)
                     {
-                        cloud.UTrans()[pPtr->cell()] -=
-                            pPtr->nParticle()*Jr[k];
+                        const label celli = pPtr->cell();
+                        cloud.UTrans()[celli] -= pPtr->nParticle()*Jr[k];
+                        uTransMoment()[celli] -=
+                            (pPtr->position() - cloud.mesh().C()[celli])
+                          ^ (pPtr->nParticle()*Jr[k]);
                     }
                 }
                 ++k;
@@ -1813,6 +1845,12 @@ void Foam::GranularCollision<CloudType>::collide()
         // KinematicCloud::evolveCloud) along the tracked path: replace its
         // share with the impulse along the DEM path
         cloud.UTrans().field() = UTrans0_;
+        // The impulses' moment about their cells' centres: where the
+        // reaction lands (the cell) is not where the force acted (x);
+        // injection's share has none (it starts at rest here)
+        vectorField& moment = uTransMoment();
+        moment = Zero;
+        const vectorField& Cc = cloud.mesh().C().primitiveField();
         for (label i = 0; i < n; ++i)
         {
             if (left[i])
@@ -1820,7 +1858,9 @@ void Foam::GranularCollision<CloudType>::collide()
                 continue;
             }
             const parcelType& p = *parcels[i];
-            cloud.UTrans()[p.cell()] -= p.nParticle()*J_[i];
+            const label celli = p.cell();
+            cloud.UTrans()[celli] -= p.nParticle()*J_[i];
+            moment[celli] -= (x_[i] - Cc[celli]) ^ (p.nParticle()*J_[i]);
         }
 
         if (dragConservative_ && cloud.solution().semiImplicit("U"))

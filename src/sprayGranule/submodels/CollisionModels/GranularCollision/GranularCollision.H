@@ -518,6 +518,12 @@ class GranularCollision
             contactLaws::contactForce& cf
         ) const;
 
+        //- The moment of the coupled impulses about their cells' centres,
+        //  <cloud>:UTransMoment [kg m^2/s] (found, or made and registered):
+        //  the solver restores the torque that UTrans's cell average loses
+        //  (couplingTorque.H)
+        vectorField& uTransMoment() const;
+
         //- The cloud's capillary force (nullptr without one); sets
         //  capSigma_, capTheta_ and capCoupled_ (capSigma_ = 0 without one)
         const CapillaryForce<typename CloudType::kinematicCloudType>*
