@@ -101,15 +101,20 @@ const word cloudForceIn
 );
 const bool cloudForceInFaces(cloudForceIn == "faces");
 
-// 'cloudCouplingTorque yes' (default): the reactions keep the moment they
-// have about their cells' centres (engine only: couplingTorque.H); the cell
-// average alone spins a drying granule with its drop up to 1000 rad/s
+// The torque the reactions have about their cells' centres, which the cell
+// average loses (engine only: couplingTorque.H): 'cells' puts it back as a
+// couple on each cell's neighbourhood (angular momentum kept: validation/
+// momentum); 'none' (default) loses it, and the drying granule with its drop
+// spins at 140-1000 rad/s, rigidly. Not the default because its cell-scale
+// couples, 3x stronger at 3 sigma0, pushed every 3 and 10 sigma0 granule of
+// validation/paperStudies past the overlap limit (none: all 3 sigma0 finish)
 const bool cloudCouplingTorque
 (
-    sprayGranule::readBoolOrDefault
+    sprayGranule::readChoiceOrDefault
     (
-        runTime.controlDict(), "cloudCouplingTorque", true
-    )
+        runTime.controlDict(), "cloudCouplingTorque", {"none", "cells"},
+        "none"
+    ) == "cells"
 );
 
 // Print the momentum of carrier and particles every step (momentumReport.H)

@@ -89,6 +89,13 @@ Foam::tmp<Foam::volVectorField> Foam::sprayGranule::couplingCouple
     Rbar.correctBoundaryConditions();
     const vectorField& Ri = Rbar.primitiveField();
 
+    // The couple each cell needs
+    vectorField Cc(T);
+    if (spread)
+    {
+        Cc -= Ri ^ (f.primitiveField()*V);
+    }
+
     // J_i = sum_j m_j (|d|^2 I - d d), d = (x_j - x_i) - Rbar_i; the cell
     // itself has x_j - x_i = 0
     symmTensorField J(mesh.nCells(), Zero);
@@ -131,11 +138,7 @@ Foam::tmp<Foam::volVectorField> Foam::sprayGranule::couplingCouple
     vectorField& lam = lambda.primitiveFieldRef();
     forAll(lam, i)
     {
-        vector Ci(T[i]);
-        if (spread)
-        {
-            Ci -= Ri[i] ^ (f[i]*V[i]);
-        }
+        const vector& Ci = Cc[i];
         const scalar trJ = tr(J[i]);
         if (trJ <= VSMALL || magSqr(Ci) == 0)
         {
