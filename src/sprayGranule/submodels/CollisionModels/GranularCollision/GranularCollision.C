@@ -421,11 +421,18 @@ void Foam::GranularCollision<CloudType>::transferParcels
     DynamicList<parcelType*>& parcels,
     DynamicList<vector>& remaining,
     DynamicList<vector>& J,
+    DynamicList<scalar>& dragF,
     const bool coupled,
+    const bool dragShares,
     label& nStopped
 )
 {
-    // As Cloud::move's transfer, for the short move to the DEM position
+    // As Cloud::move's transfer, for the short move to the DEM position.
+    // The coupled impulse J and the drag share f (dragShares: the engine's
+    // conservative drag) travel with the parcel and are deposited where its
+    // move ends, so that the carrier's implicit coefficient and the share
+    // the parcel gets back after the fluid solve (correctDragVelocities)
+    // meet in the same cell on the same processor
     CloudType& cloud = this->owner();
     const polyMesh& mesh = cloud.pMesh();
     const polyBoundaryMesh& pbm = mesh.boundaryMesh();
@@ -443,6 +450,7 @@ void Foam::GranularCollision<CloudType>::transferParcels
         List<DynamicList<label>> sendPatch(nProcs);
         List<DynamicList<vector>> sendRemaining(nProcs);
         List<DynamicList<vector>> sendJ(nProcs);
+        List<DynamicList<scalar>> sendF(nProcs);
 
         forAll(parcels, k)
         {
@@ -454,12 +462,14 @@ void Foam::GranularCollision<CloudType>::transferParcels
             sendPatch[proci].append(procPatchNeighbours[patchi]);
             sendRemaining[proci].append(remaining[k]);
             sendJ[proci].append(J[k]);
+            sendF[proci].append(dragF[k]);
             p.prepareForParallelTransfer();
             sendParcels[proci].append(cloud.remove(&p));
         }
         parcels.clear();
         remaining.clear();
         J.clear();
+        dragF.clear();
 
         pBufs.clear();
         forAll(sendParcels, proci)
@@ -468,7 +478,7 @@ void Foam::GranularCollision<CloudType>::transferParcels
             {
                 UOPstream str(proci, pBufs);
                 str << sendPatch[proci] << sendRemaining[proci]
-                    << sendJ[proci] << sendParcels[proci];
+                    << sendJ[proci] << sendF[proci] << sendParcels[proci];
             }
         }
 
@@ -500,6 +510,7 @@ void Foam::GranularCollision<CloudType>::transferParcels
             const labelList patchIndex(str);
             const List<vector> rem(str);
             const List<vector> Jr(str);
+            const List<scalar> Fr(str);
             IDLList<parcelType> newParcels
             (
                 str,
@@ -528,6 +539,7 @@ void Foam::GranularCollision<CloudType>::transferParcels
                     parcels.append(pPtr);
                     remaining.append(f*rem[k]);
                     J.append(Jr[k]);
+                    dragF.append(Fr[k]);
                 }
                 else
                 {
@@ -542,6 +554,13 @@ void Foam::GranularCollision<CloudType>::transferParcels
                         uTransMoment()[celli] -=
                             (pPtr->position() - cloud.mesh().C()[celli])
                           ^ (pPtr->nParticle()*Jr[k]);
+                    }
+                    if (dragShares)
+                    {
+                        cloud.UCoeff()[pPtr->cell()] +=
+                            pPtr->nParticle()*Fr[k]*pPtr->mass();
+                        dragShare_[key(pPtr->origProc(), pPtr->origId())] =
+                            Fr[k];
                     }
                 }
                 ++k;
@@ -1734,6 +1753,7 @@ void Foam::GranularCollision<CloudType>::collide()
     DynamicList<parcelType*> leaving;
     DynamicList<vector> leavingRemaining;
     DynamicList<vector> leavingJ;
+    DynamicList<scalar> leavingF;
     boolList left(n, false);
     for (label i = 0; i < n; ++i)
     {
@@ -1754,6 +1774,7 @@ void Foam::GranularCollision<CloudType>::collide()
                     leaving.append(&p);
                     leavingRemaining.append(f*delta);
                     leavingJ.append(J_[i]);
+                    leavingF.append(1 - exp(-spInvM_[i]*deltaT));
                 }
                 else
                 {
@@ -1876,6 +1897,11 @@ void Foam::GranularCollision<CloudType>::collide()
             dragShare_.reserve(n);
             for (label i = 0; i < n; ++i)
             {
+                if (left[i])
+                {
+                    // Deposited where its move ends (transferParcels)
+                    continue;
+                }
                 const parcelType& p = *parcels[i];
                 const scalar f = 1 - exp(-spInvM_[i]*deltaT);
                 dragShare_[key(p.origProc(), p.origId())] = f;
@@ -1887,7 +1913,12 @@ void Foam::GranularCollision<CloudType>::collide()
     if (par)
     {
         // After the last use of parcels: some of them leave
-        transferParcels(leaving, leavingRemaining, leavingJ, coupled, nStopped);
+        transferParcels
+        (
+            leaving, leavingRemaining, leavingJ, leavingF, coupled,
+            coupled && dragConservative_ && cloud.solution().semiImplicit("U"),
+            nStopped
+        );
     }
 
     if (nStopped)

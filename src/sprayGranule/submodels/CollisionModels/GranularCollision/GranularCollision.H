@@ -500,7 +500,9 @@ class GranularCollision
             DynamicList<parcelType*>& parcels,
             DynamicList<vector>& remaining,
             DynamicList<vector>& J,
+            DynamicList<scalar>& dragF,
             const bool coupled,
+            const bool dragShares,
             label& nStopped
         );
 
