@@ -64,6 +64,16 @@ if (cloudPtr.valid())
                 cloudCouplingSpread
             );
         }
+        else if (cloud.solution().coupled())
+        {
+            // Only the engine records the moments
+            FatalIOErrorInFunction(runTime.controlDict())
+                << "Entry 'cloudCouplingTorque cells' in "
+                << runTime.controlDict().name() << " needs the moments of the"
+                << " coupled impulses, which only the collision model"
+                << " granularCollision records: use it, or"
+                << " 'cloudCouplingTorque none'" << exit(FatalIOError);
+        }
     }
 
     // Eq. 11 puts the reaction in the particle's own cell; 'massWeighted'
