@@ -13,9 +13,8 @@ Description
     arms of up to half a cell (16 um) these do not cancel: measured in the
     drying granule, the fluid + particles' total angular momentum grew from
     zero as minus the summed lever-arm torque (direction to cos = -0.97..-1)
-    and the granule with its drop spun at 140-1000 rad/s; the centrifugal
-    pull on particles without cohesive contact (cohesion needs overlap)
-    drove the loosening of the dried outer layer (README, Status).
+    and the granule with its drop spun at 140-1000 rad/s, rigidly (it did
+    not loosen the granule: validation/momentum's README).
 
     This adds, for every cell i, a couple (zero net force) over the same
     neighbourhood N(i) (i and its face neighbours) that restores the moment
@@ -30,6 +29,11 @@ Description
     sum_j d_j x g_j = J_i lambda_i, J_i = sum_j m_j (|d_j|^2 I - d_j d_j),
     so lambda_i = J_i^-1 C_i. Total force and total moment are then
     exactly those of the particles' reactions.
+
+    Used with 'cloudCouplingTorque cells' (system/controlDict); not the
+    default: the couples act at the cell scale with up to half a reaction's
+    strength, and at 3 and 10 sigma0 they pushed the studies' granules past
+    the overlap limit.
 
 SourceFiles
     couplingTorque.C
