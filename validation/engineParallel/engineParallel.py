@@ -16,6 +16,10 @@ import shutil
 import subprocess
 import sys
 import time
+sys.path.insert(0, os.path.join(os.environ.get("SPRAYGRANULE_DIR",
+                                             os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")),
+                                "bin"))
+import demLog  # noqa: E402  (the driver's 'DEM t ...' lines)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TEMPLATE = os.path.join(HERE, "..", "performance", "demBed", "engine")
@@ -118,17 +122,10 @@ def run(work, steps, nProcs, shift=0.0):
     t0 = time.time()
     rc = sh(cmd, d, "log.run")
     wall = time.time() - t0
-    pat = re.compile(r"^DEM t (\S+) parcels (\d+) KE (\S+) contacts (\d+) "
-                     r"xMean (\S+) (\S+) (\S+) evolve (\S+) evolveCpu (\S+) "
-                     r"cpuSum (\S+) mass (\S+)")
-    rows = []
-    for line in open(os.path.join(d, "log.run")):
-        m = pat.match(line)
-        if m:
-            rows.append(dict(t=float(m.group(1)), n=int(m.group(2)),
-                             KE=float(m.group(3)), contacts=int(m.group(4)),
-                             z=float(m.group(7)), cpu=float(m.group(9)),
-                             mass=float(m.group(11))))
+    rows = [dict(t=r["t"], n=r["parcels"], KE=r["KE"], contacts=r["contacts"],
+                 z=r["xMean"][2], cpu=r["evolveCpu"], mass=r["mass"])
+            for r in demLog.read(os.path.join(d, "log.run"),
+                                 need=("xMean", "evolveCpu", "mass"))]
     if rc or len(rows) != steps//NSUB:
         print("FAIL engineParallel_np%d_run: rc %d, %d of %d steps, see "
               "%s/log.run" % (nProcs, rc, len(rows), steps//NSUB, d))

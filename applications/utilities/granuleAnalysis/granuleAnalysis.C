@@ -488,20 +488,16 @@ int main(int argc, char *argv[])
         g.res = granuleGeometry::analyse(g.x, radii, opts);
 
         // The granule without the particles that came off it
-        const labelList members
+        const granuleGeometry::clusterPacking cluster
         (
-            granuleGeometry::largestCluster(g.x, radii, opts.clusterTolerance)
-        );
-        g.nCluster = members.size();
-        g.clusterDensity = 0;
-        if (members.size() >= 4)
-        {
-            g.clusterDensity = granuleGeometry::packingDensity
+            granuleGeometry::largestClusterPacking
             (
-                pointField(g.x, members), scalarField(radii, members),
-                opts.shiftFactor, opts.method
-            ).density;
-        }
+                g.x, radii, opts.clusterTolerance, opts.shiftFactor,
+                opts.method
+            )
+        );
+        g.nCluster = cluster.nParticles;
+        g.clusterDensity = cluster.density;
         g.runTimeSec = timer.elapsedTime();
 
         Info<< g.name << ": N " << g.x.size()

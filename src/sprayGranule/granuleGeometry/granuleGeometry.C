@@ -319,4 +319,29 @@ Foam::labelList Foam::granuleGeometry::largestCluster
 }
 
 
+
+Foam::granuleGeometry::clusterPacking
+Foam::granuleGeometry::largestClusterPacking
+(
+    const UList<point>& centres,
+    const UList<scalar>& radii,
+    const scalar tolerance,
+    const scalar shiftFactor,
+    const shiftMethod method
+)
+{
+    const labelList members(largestCluster(centres, radii, tolerance));
+    clusterPacking res;
+    res.nParticles = members.size();
+    if (members.size() >= 4)
+    {
+        res.density = packingDensity
+        (
+            pointField(centres, members), scalarField(radii, members),
+            shiftFactor, method
+        ).density;
+    }
+    return res;
+}
+
 // ************************************************************************* //

@@ -184,6 +184,23 @@ labelList largestCluster
     const scalar tolerance = 0.02
 );
 
+//- Size of the largest cluster and its packing density (packingDensity of
+//  its members; 0 with fewer than 4)
+struct clusterPacking
+{
+    label nParticles = 0;
+    scalar density = 0;
+};
+
+clusterPacking largestClusterPacking
+(
+    const UList<point>& centres,
+    const UList<scalar>& radii,
+    const scalar tolerance,
+    const scalar shiftFactor,
+    const shiftMethod method
+);
+
 
 //- Voronoi cell of each particle
 struct voronoiResult

@@ -45,6 +45,10 @@ import shutil
 import subprocess
 import sys
 import time
+sys.path.insert(0, os.path.join(os.environ.get("SPRAYGRANULE_DIR",
+                                             os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..")),
+                                "bin"))
+import demLog  # noqa: E402  (the driver's 'DEM t ...' lines)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 BENCH = "/work/shared/bench/dem-bed"
@@ -128,17 +132,10 @@ def run_engine(out, adaptive=False, nProcs=1):
             for l in open(os.path.join(d, "log.run"))) if m]
     rss = hwm[-1] if hwm else float("nan")
     # evolveCpu: the largest rank's; cpuSum: all ranks'
-    pat = re.compile(r"^DEM t (\S+) parcels (\d+) KE (\S+) contacts (\d+) "
-                     r"xMean \S+ \S+ (\S+) evolve (\S+) evolveCpu \S+ "
-                     r"cpuSum (\S+)")
-    rows = []
-    for line in open(os.path.join(d, "log.run")):
-        m = pat.match(line)
-        if m:
-            rows.append((float(m.group(1)), int(m.group(2)),
-                         float(m.group(3)), int(m.group(4)),
-                         float(m.group(5)), float(m.group(6)),
-                         float(m.group(7))))
+    rows = [(r["t"], r["parcels"], r["KE"], r["contacts"], r["xMean"][2],
+             r["evolve"], r["cpuSum"])
+            for r in demLog.read(os.path.join(d, "log.run"),
+                                 need=("xMean", "evolve", "cpuSum"))]
     nFluid = NSTEPS//NSUB
     if rc or len(rows) != 2*nFluid:
         print("engine run failed (rc %d, %d steps), see %s/log.run"

@@ -25,6 +25,10 @@ import shutil
 import subprocess
 import sys
 import time
+sys.path.insert(0, os.path.join(os.environ.get("SPRAYGRANULE_DIR",
+                                             os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..")),
+                                "bin"))
+import demLog  # noqa: E402  (the driver's 'DEM t ...' lines)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 CASE = os.path.join(HERE, "..", "cases", "small")
@@ -152,27 +156,15 @@ def run(name, path, out, gammaFactor=1.0):
         rc = subprocess.run(["granularCollisionDriver", "-case", run_dir],
                             stdout=log, stderr=subprocess.STDOUT).returncode
     wall = time.time() - t0
-    rows = []
-    pat = re.compile(r"^DEM t (\S+) parcels (\d+) KE (\S+) contacts (\d+) "
-                     r"xMean (\S+) (\S+) (\S+)")
-    for line in open(os.path.join(run_dir, "log.run")):
-        m = pat.match(line)
-        if m:
-            rows.append(dict(t=float(m.group(1)), n=int(m.group(2)),
-                             KE=float(m.group(3)), c=int(m.group(4)),
-                             x=[float(m.group(k)) for k in (5, 6, 7)]))
+    rows = [dict(t=r["t"], n=r["parcels"], KE=r["KE"], c=r["contacts"],
+                 x=r["xMean"])
+            for r in demLog.read(os.path.join(run_dir, "log.run"),
+                                 need=("xMean",))]
     return rc, rows, wall
 
 
 def parse(log):
-    rows = []
-    pat = re.compile(r"^DEM t (\S+) parcels (\d+) KE (\S+) contacts (\d+) ")
-    for line in open(log):
-        m = pat.match(line)
-        if m:
-            rows.append((float(m.group(1)), float(m.group(3)),
-                         int(m.group(4))))
-    return rows
+    return [(r["t"], r["KE"], r["contacts"]) for r in demLog.read(log)]
 
 
 def restart_check(out):

@@ -179,30 +179,24 @@ void Foam::PackingDensity<CloudType>::write()
     // The largest cluster of touching particles: the granule without the
     // particles that came off it (meaningful once dry: while wet, the
     // suspension's particles float apart and are not in it)
-    const labelList members
+    const granuleGeometry::clusterPacking cluster
     (
-        granuleGeometry::largestCluster(x, radii, opts_.clusterTolerance)
-    );
-    scalar clusterDensity = 0;
-    if (members.size() >= 4)
-    {
-        clusterDensity = granuleGeometry::packingDensity
+        granuleGeometry::largestClusterPacking
         (
-            pointField(x, members), scalarField(radii, members),
-            opts_.shiftFactor, opts_.method
-        ).density;
-    }
+            x, radii, opts_.clusterTolerance, opts_.shiftFactor, opts_.method
+        )
+    );
 
     const scalar t = cloud.db().time().value();
     filePtr_()
         << t << ' ' << x.size() << ' ' << pack.density << ' '
         << pack.hullVolume << ' ' << pack.particleVolume << ' '
         << outer << ' ' << core << ' ' << shell << ' '
-        << members.size() << ' ' << clusterDensity << endl;
+        << cluster.nParticles << ' ' << cluster.density << endl;
 
     Info<< "    " << this->modelName() << ": N " << x.size()
         << " packing density " << pack.density << ", largest cluster "
-        << members.size() << " packing density " << clusterDensity << nl;
+        << cluster.nParticles << " packing density " << cluster.density << nl;
 }
 
 

@@ -443,6 +443,8 @@ void Foam::GranularCollision<CloudType>::transferParcels
 
     typename parcelType::trackingData td(cloud);
     PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+    vectorField& moment = uTransMoment();
+    const vectorField& Cc = cloud.mesh().C().primitiveField();
 
     while (true)
     {
@@ -551,8 +553,8 @@ void Foam::GranularCollision<CloudType>::transferParcels
                     {
                         const label celli = pPtr->cell();
                         cloud.UTrans()[celli] -= pPtr->nParticle()*Jr[k];
-                        uTransMoment()[celli] -=
-                            (pPtr->position() - cloud.mesh().C()[celli])
+                        moment[celli] -=
+                            (pPtr->position() - Cc[celli])
                           ^ (pPtr->nParticle()*Jr[k]);
                     }
                     if (dragShares)
