@@ -78,11 +78,36 @@ contactParameters makeParameters
     p.kappa = kappa;
     p.mu = mu;
     p.omega = omega;
+    p.cohesionAreaMaximum = false;
     return p;
 }
 
 
-//- Contact forces of the pair on both bodies (third law, torques)
+//- Contact forces of the pair on both bodies (third law, torques), with
+//  the pair's largest-overlap history (used by cohesionArea maximum)
+contactForce applyContact
+(
+    body& a,
+    body& b,
+    const contactParameters& p,
+    const scalar dt,
+    vector& xi,
+    scalar& hMax
+)
+{
+    const contactGeometry g =
+        makeContactGeometry(a.x, b.x, a.r, b.r, a.v, b.v, a.w, b.w);
+    const contactForce cf = granularContact(g, p, dt, xi, hMax);
+    const vector F(cf.total());
+    a.f = F;
+    b.f = -F;
+    a.t = (-a.r*g.n) ^ cf.Ft;
+    b.t = (b.r*g.n) ^ (-cf.Ft);
+    return cf;
+}
+
+
+//- Without an overlap history (the present-area cohesion)
 contactForce applyContact
 (
     body& a,
@@ -92,15 +117,8 @@ contactForce applyContact
     vector& xi
 )
 {
-    const contactGeometry g =
-        makeContactGeometry(a.x, b.x, a.r, b.r, a.v, b.v, a.w, b.w);
-    const contactForce cf = granularContact(g, p, dt, xi);
-    const vector F(cf.total());
-    a.f = F;
-    b.f = -F;
-    a.t = (-a.r*g.n) ^ cf.Ft;
-    b.t = (b.r*g.n) ^ (-cf.Ft);
-    return cf;
+    scalar hMax = 0;
+    return applyContact(a, b, p, dt, xi, hMax);
 }
 
 
@@ -579,6 +597,154 @@ TEST(cohesion, pullOffForce)
     }
     const scalar hStar = sqr(2*pi*omega*std::sqrt(rBar)/Ebar);
     EXPECT_NEAR(Fmax/(2.0/3.0*pi*omega*rBar*hStar), 1.0, 0.01);
+
+    // The library's closed form (intersectionCohesion.H) is the same value
+    EXPECT_NEAR(cohesionPullOff(omega, Ebar, rBar)/Fmax, 1.0, 0.01);
+
+    // It grows as omega^3: at the paper's omega_o = 50 / 350 kN/m^2 the
+    // bond of the present-area law is far below the capillary pull
+    // pi r sigma (1 + cos 60 deg) = 3.3e-7 N at sigma0 = 7.07 mN/m
+    const scalar Fcap = pi*r0*7.07e-3*1.5;
+    EXPECT_NEAR
+    (
+        cohesionPullOff(3.5e5, Ebar, rBar)/cohesionPullOff(5e4, Ebar, rBar),
+        343.0, 1e-9
+    );
+    EXPECT_LT(cohesionPullOff(5e4, Ebar, rBar), 0.01*Fcap);
+    std::cout
+        << "    pull-off (present area, E = 1e7 Pa, r = 10 um): "
+        << cohesionPullOff(5e4, Ebar, rBar) << " / "
+        << cohesionPullOff(1.5e5, Ebar, rBar) << " / "
+        << cohesionPullOff(3.5e5, Ebar, rBar)
+        << " N at omega = 50 / 150 / 350 kN/m^2; capillary pull " << Fcap
+        << " N" << std::endl;
+}
+
+
+TEST(cohesion, maximumAreaKeepsTheLargestIntersection)
+{
+    // Static geometry: the cohesion of cohesionArea maximum is omega A at
+    // the largest overlap since the contact formed; the present-area law
+    // follows the overlap down; apart, the history is cleared
+    const scalar omega = 5e4;
+    contactParameters pMax = makeParameters(0, 0, 0, omega);
+    pMax.cohesionAreaMaximum = true;
+    const contactParameters pNow = makeParameters(0, 0, 0, omega);
+
+    auto cohesionAt = [&](const scalar h, const contactParameters& p, scalar& hMax)
+    {
+        const contactGeometry g = makeContactGeometry
+        (
+            vector(-r0 + 0.5*h, 0, 0), vector(r0 - 0.5*h, 0, 0), r0, r0,
+            Zero, Zero, Zero, Zero
+        );
+        vector xi(Zero);
+        return granularContact(g, p, 1e-9, xi, hMax).Fc.x();
+    };
+
+    const scalar h1 = 0.01*r0;
+    scalar hMax = 0;
+    scalar hUnused = 0;
+    // Loading: both laws agree (F_c on i points towards j: +x for i at -x)
+    EXPECT_NEAR
+    (
+        cohesionAt(h1, pMax, hMax)/cohesionAt(h1, pNow, hUnused), 1.0, 1e-12
+    );
+    EXPECT_NEAR(hMax/h1, 1.0, 1e-12);
+
+    // Unloading to a tenth of the overlap: maximum keeps A(h1)
+    const scalar A1 = intersectionArea(r0, r0, 2*r0 - h1);
+    EXPECT_NEAR(cohesionAt(0.1*h1, pMax, hMax)/(omega*A1), 1.0, 1e-12);
+    EXPECT_NEAR(hMax/h1, 1.0, 1e-12);
+    const scalar A01 = intersectionArea(r0, r0, 2*r0 - 0.1*h1);
+    EXPECT_NEAR(cohesionAt(0.1*h1, pNow, hUnused)/(omega*A01), 1.0, 1e-12);
+
+    // Reloading beyond h1 raises the history
+    cohesionAt(2*h1, pMax, hMax);
+    EXPECT_NEAR(hMax/(2*h1), 1.0, 1e-12);
+
+    // Apart: no force and a cleared history; a new contact starts afresh
+    EXPECT_EQ(cohesionAt(-0.1*h1, pMax, hMax), 0);
+    EXPECT_EQ(hMax, 0);
+    EXPECT_NEAR
+    (
+        cohesionAt(0.1*h1, pMax, hMax)/(omega*A01), 1.0, 1e-12
+    );
+
+    // The overload without a history is the present-area law
+    const contactGeometry g = makeContactGeometry
+    (
+        vector(-r0 + 0.05*h1, 0, 0), vector(r0 - 0.05*h1, 0, 0), r0, r0,
+        Zero, Zero, Zero, Zero
+    );
+    vector xi(Zero);
+    EXPECT_NEAR(granularContact(g, pMax, 1e-9, xi).Fc.x()/(omega*A01), 1.0, 1e-12);
+}
+
+
+TEST(cohesion, pressedBondHoldsWhatItsAreaCarries)
+{
+    // Dynamics: a damped pair is pressed together by an external load P
+    // (a capillary-sized 3.3e-7 N), which is then turned into a pull T.
+    // The present-area bond lets go above cohesionPullOff (2e-9 N at 50
+    // kN/m^2); the maximum-area bond holds a pull up to omega A(h_max)
+    const scalar omega = 5e4;
+    const scalar P = 3.3e-7;
+    const scalar rBar = 0.5*r0;
+
+    // Returns the centre gap at the end (> 0: apart) and h_max
+    auto run = [&](const bool maximum, const scalar T, scalar& hMaxOut)
+    {
+        contactParameters p = makeParameters(2, 0, 0, omega);
+        p.cohesionAreaMaximum = maximum;
+        body a = makeBody(vector(-r0, 0, 0), Zero, r0);
+        body b = makeBody(vector(r0, 0, 0), Zero, r0);
+        a.x.x() += 1e-6*r0;
+        const scalar tc = hertzContactTime(0.5*a.m, rBar, p.Ebar, 0.01);
+        const scalar dt = tc/50;
+        vector xi(Zero);
+        scalar hMax = 0;
+        const label nLoad = 40000;
+        for (label step = 0; step < 3*nLoad; ++step)
+        {
+            // External load on a (+x pushes it into b), opposite on b:
+            // pressed, then turned slowly (800 contact times) into the
+            // pull, which is then held
+            const scalar s = min(max(scalar(step - nLoad)/nLoad, 0.0), 1.0);
+            const scalar Fx = (1 - s)*P - s*T;
+            a.v += 0.5*dt*(a.f + vector(Fx, 0, 0))/a.m;
+            b.v += 0.5*dt*(b.f - vector(Fx, 0, 0))/b.m;
+            a.x += dt*a.v;
+            b.x += dt*b.v;
+            applyContact(a, b, p, dt, xi, hMax);
+            a.v += 0.5*dt*(a.f + vector(Fx, 0, 0))/a.m;
+            b.v += 0.5*dt*(b.f - vector(Fx, 0, 0))/b.m;
+            if (step == nLoad - 1)
+            {
+                hMaxOut = hMax;
+            }
+        }
+        return -overlap(a, b);
+    };
+
+    const scalar Ebar = effectiveModulus(E0, nu0);
+    const scalar Fpull = cohesionPullOff(omega, Ebar, rBar);
+    scalar hMax = 0;
+
+    // The present area: holds half its pull-off, lets go at twice it
+    EXPECT_LT(run(false, 0.5*Fpull, hMax), 0);
+    EXPECT_GT(run(false, 2*Fpull, hMax), 0);
+
+    // The pressed maximum-area bond: omega A(h_max) with h_max from P
+    run(true, 0, hMax);
+    const scalar Fhold = omega*intersectionArea(r0, r0, 2*r0 - hMax);
+    EXPECT_GT(Fhold, 10*Fpull);
+    EXPECT_LT(run(true, 0.8*Fhold, hMax), 0);
+    EXPECT_GT(run(true, 1.25*Fhold, hMax), 0);
+    std::cout
+        << "    pressed by " << P << " N to h_max/r = " << hMax/r0
+        << ": the maximum-area bond holds " << Fhold
+        << " N, the present-area one " << Fpull << " N" << std::endl;
 }
 
 

@@ -104,6 +104,11 @@ struct contactParameters
 
     //- Effective cohesion omega_eff of eqs. 9, 15-16 [N/m^2]
     scalar omega;
+
+    //- The area of eq. 9: false, the present intersection's (the paper's
+    //  literal law); true, the largest this contact has had since it
+    //  formed (intersectionCohesion.H)
+    bool cohesionAreaMaximum;
 };
 
 

@@ -24,7 +24,7 @@ Description
         if (g.h > 0)
         {
             contactLaws::contactForce f =
-                contactLaws::granularContact(g, params, dt, xi);
+                contactLaws::granularContact(g, params, dt, xi, hMax);
         }
     \endverbatim
 
@@ -51,13 +51,16 @@ namespace contactLaws
 {
 
 //- All forces of one contact on particle i; xi is the pair's tangential
-//  history (updated). Zero forces and a cleared history without overlap.
+//  history and hMax its largest overlap (both updated; hMax is used by
+//  p.cohesionAreaMaximum only). Zero forces and cleared histories without
+//  overlap.
 inline contactForce granularContact
 (
     const contactGeometry& g,
     const contactParameters& p,
     const scalar dt,
-    vector& xi
+    vector& xi,
+    scalar& hMax
 )
 {
     contactForce f;
@@ -70,6 +73,7 @@ inline contactForce granularContact
     if (g.h <= 0)
     {
         xi = Zero;
+        hMax = 0;
         return f;
     }
 
@@ -77,8 +81,16 @@ inline contactForce granularContact
     f.Fe = hertzForce(g, p.Ebar);
     f.Fv = dampingForce(g, p.gamma);
 
-    // 2. Cohesion
-    f.Fc = cohesionForce(g, p.omega);
+    // 2. Cohesion, on the present area or on the largest one
+    if (p.cohesionAreaMaximum)
+    {
+        cohesionAreaHistory(g, hMax);
+        f.Fc = cohesionForce(g, p.omega, cohesionArea(g, true, hMax));
+    }
+    else
+    {
+        f.Fc = cohesionForce(g, p.omega);
+    }
 
     // 3. Tangential, limited by mu |F_e + F_v| (eq. 10 as printed)
     f.Ft = tangentialForce
@@ -93,6 +105,23 @@ inline contactForce granularContact
     );
 
     return f;
+}
+
+
+//- The law for a caller that keeps no overlap history (the present-area
+//  cohesion only: p.cohesionAreaMaximum must be false)
+inline contactForce granularContact
+(
+    const contactGeometry& g,
+    const contactParameters& p,
+    const scalar dt,
+    vector& xi
+)
+{
+    scalar hMax = 0;
+    contactParameters q(p);
+    q.cohesionAreaMaximum = false;
+    return granularContact(g, q, dt, xi, hMax);
 }
 
 
