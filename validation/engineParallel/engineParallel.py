@@ -58,6 +58,9 @@ def lattice(shift=0.0):
             for m in range(8) for k in range(8) for i in range(8)]
 
 
+COHESION_AREA = "current"   # --cohesionArea: the engine's eq. 9 area
+
+
 def make_case(d, steps, nProcs, shift=0.0):
     if os.path.exists(d):
         shutil.rmtree(d)
@@ -77,6 +80,12 @@ def make_case(d, steps, nProcs, shift=0.0):
          .replace("@ADAPTIVE@", "no").replace("@RAYLEIGH@", "0.2")
          .replace("@CRS@", "50").replace("U0              (0 0 -0.05);",
                                          "U0              (0 0 -0.5);"))
+    if COHESION_AREA != "current":
+        # The pair law of the engine (its wall law keeps the present area)
+        s = s.replace("    granularCollisionCoeffs\n    {\n",
+                      "    granularCollisionCoeffs\n    {\n        cohesionArea    %s;\n"
+                      % COHESION_AREA, 1)
+        assert "cohesionArea" in s, "granularCollisionCoeffs not found in " + kcp
     open(kcp, "w").write(s)
     cd = os.path.join(d, "system", "controlDict")
     s = open(cd).read()
@@ -202,7 +211,15 @@ def main():
     ap.add_argument("--steps", type=int, default=16000)
     ap.add_argument("--np", default="2,4")
     ap.add_argument("--csv", default=None)
+    ap.add_argument("--cohesionArea", default="current",
+                    choices=["current", "maximum"],
+                    help="the engine's cohesion area (each contact's largest"
+                    " overlap then travels with its records and halos)")
+    ap.add_argument("--prefix", default="engine",
+                    help="name prefix of the checks")
     a = ap.parse_args()
+    global COHESION_AREA
+    COHESION_AREA = a.cohesionArea
     os.makedirs(a.work, exist_ok=True)
 
     ser = run(a.work, a.steps, 1)
@@ -254,7 +271,7 @@ def main():
           "contact count difference of %d, kinetic energy %.3g relative, "
           "positions %.3g d (the growth of a round-off difference)"
           % (SHIFT/D, cc, ck, cx))
-    csv.append(("engine_serialShifted_positionDifference", cx, "",
+    csv.append((a.prefix + "_serialShifted_positionDifference", cx, "",
                 ctl["wall"]))
 
     for nProcs in [int(p) for p in a.np.split(",")]:
@@ -268,35 +285,35 @@ def main():
         dm = max(abs(r["mass"] - m0)/m0 for r in rp)
         print("%s: %.1f s wall (serial %.1f s)" % (tag, par["wall"],
                                                   ser["wall"]))
-        check("engine_%s_parcelCount" % tag, dn, "<=", 0,
+        check(a.prefix + "_%s_parcelCount" % tag, dn, "<=", 0,
               "largest |parcels - %d| over the %d fluid steps"
               % (n0, len(rp)), par["wall"])
-        check("engine_%s_particlesWritten" % tag, abs(par["nLast"] - n0), "<=",
+        check(a.prefix + "_%s_particlesWritten" % tag, abs(par["nLast"] - n0), "<=",
               0, "|particles in the last written time - %d|" % n0,
               par["wall"])
-        check("engine_%s_mass" % tag, dm, "<=", TOL_MASS,
+        check(a.prefix + "_%s_mass" % tag, dm, "<=", TOL_MASS,
               "largest relative change of the total mass", par["wall"])
-        check("engine_%s_crossedProcessors" % tag, par["crossed"], ">", 0,
+        check(a.prefix + "_%s_crossedProcessors" % tag, par["crossed"], ">", 0,
               "parcels at the end on another processor than they started",
               par["wall"])
         dc, dk, dx = differences(par, True)
-        check("engine_%s_contactsVsSerial" % tag, dc, "<=", TOL_CONTACTS,
+        check(a.prefix + "_%s_contactsVsSerial" % tag, dc, "<=", TOL_CONTACTS,
               "largest contact count difference to serial over the first %d"
               " steps (%d contacts then)" % (STEPS_MID, ser["rows"][nMid - 1]
                                             ["contacts"]), par["wall"])
-        check("engine_%s_kineticEnergyVsSerial" % tag, dk, "<=", TOL_KE,
+        check(a.prefix + "_%s_kineticEnergyVsSerial" % tag, dk, "<=", TOL_KE,
               "largest relative kinetic energy difference to serial over "
               "the first %d steps" % STEPS_MID, par["wall"])
-        check("engine_%s_positionVsSerial" % tag, dx, "<=", TOL_POSITION,
+        check(a.prefix + "_%s_positionVsSerial" % tag, dx, "<=", TOL_POSITION,
               "largest position difference to serial after %d steps [d]"
               % STEPS_MID, par["wall"])
         dc, dk, dx = differences(par, False)
-        check("engine_%s_positionVsSerialEnd" % tag, dx, "<=",
+        check(a.prefix + "_%s_positionVsSerialEnd" % tag, dx, "<=",
               TOL_ROUNDOFF*cx, "largest position difference to serial at "
               "the end, after the impact [d] (%d contacts then; tolerance: "
               "%g x the shifted serial run's)" % (ser["rows"][-1]["contacts"],
                                                  TOL_ROUNDOFF), par["wall"])
-        check("engine_%s_contactsVsSerialEnd" % tag, dc, "<=",
+        check(a.prefix + "_%s_contactsVsSerialEnd" % tag, dc, "<=",
               max(TOL_ROUNDOFF*cc, 1), "largest contact count difference to "
               "serial over the whole run", par["wall"])
     if a.csv:

@@ -139,11 +139,18 @@ rsTimed() {
 rsSuite() {
     local w="$1" n1="$2" n2="$3" end="$4" st=0 t1 t2
 
-    # 1. Serial, both DEM paths: uninterrupted and restarted
+    # 1. Serial, both DEM paths: uninterrupted and restarted. The engine
+    # runs the tutorial's cohesionArea maximum (each contact's largest
+    # overlap rides in its collision record next to the tangential
+    # history) and, as granularCollisionCurrentArea, the present area
     local m
-    for m in granularCollision pairCollision; do
+    for m in granularCollision granularCollisionCurrentArea pairCollision; do
         RS_RUNTIME=0
-        rsCase "$w/serial_$m" $m 5 "$end"
+        rsCase "$w/serial_$m" "${m%CurrentArea}" 5 "$end"
+        if [ "$m" = granularCollisionCurrentArea ]; then
+            sgSet "$w/serial_$m" constant/kinematicCloudProperties \
+                subModels.granularCollisionCoeffs.cohesionArea current
+        fi
         rsTimed rsRun "$w/serial_$m" 1 log.sprayGranuleFoam
         t1=$(rsTimeOfStep "$w/serial_$m" "$n1"); t2=$(rsTimeOfStep "$w/serial_$m" "$n2")
         [ -n "$t1" ] && [ -n "$t2" ] || { echo "FAIL serial_$m: no time directory at steps $n1/$n2"; st=1; continue; }

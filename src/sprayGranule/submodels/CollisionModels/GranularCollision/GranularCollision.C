@@ -103,6 +103,49 @@ Foam::GranularCollision<CloudType>::capillaryChange(const label i) const
 
 
 template<class CloudType>
+inline Foam::vector Foam::GranularCollision<CloudType>::pairNormal
+(
+    const label I,
+    const label J
+) const
+{
+    const vector d(x_[I] - x_[J]);
+    return d/(mag(d) + VSMALL);
+}
+
+
+template<class CloudType>
+inline Foam::vector Foam::GranularCollision<CloudType>::encodeRecord
+(
+    const pairHistory& hist,
+    const vector& nIJ
+) const
+{
+    return
+        coeffs_.cohesionAreaMaximum()
+      ? vector(hist.xi + hist.hMax*nIJ)
+      : hist.xi;
+}
+
+
+template<class CloudType>
+inline typename Foam::GranularCollision<CloudType>::pairHistory
+Foam::GranularCollision<CloudType>::decodeRecord
+(
+    const vector& rec,
+    const vector& nIJ
+) const
+{
+    if (!coeffs_.cohesionAreaMaximum())
+    {
+        return pairHistory(rec, 0);
+    }
+    const scalar hMax = rec & nIJ;
+    return pairHistory(rec - hMax*nIJ, max(hMax, scalar(0)));
+}
+
+
+template<class CloudType>
 void Foam::GranularCollision<CloudType>::exchangeStartStates
 (
     const CloudType& cloud
@@ -204,7 +247,7 @@ void Foam::GranularCollision<CloudType>::selectHalos()
     {
         for (label k = haloFirst_[i]; k < haloFirst_[i+1]; ++k)
         {
-            if (magSqr(haloXi_[k]) > 0)
+            if (haloXi_[k].held())
             {
                 const label j = haloNbr_[k];
                 pendingHaloXi_[haloPair{i, id_[j]}] =
@@ -579,7 +622,7 @@ inline bool Foam::GranularCollision<CloudType>::pairContact
     const label J,
     contactLaws::contactParameters& par,
     const scalar dt,
-    vector& xi,
+    pairHistory& hist,
     scalar& vn2Max,
     contactLaws::contactGeometry& g,
     contactLaws::contactForce& cf
@@ -593,7 +636,7 @@ inline bool Foam::GranularCollision<CloudType>::pairContact
     if (d2 >= rSum*rSum)
     {
         // The law clears the history of a pair apart
-        xi = Zero;
+        hist = pairHistory();
 
         if (adaptive_)
         {
@@ -619,7 +662,7 @@ inline bool Foam::GranularCollision<CloudType>::pairContact
         alpha_[I], alpha_[J], coeffs_.omegaWet(), coeffs_.omegaDry()
     );
 
-    cf = contactLaws::granularContact(g, par, dt, xi);
+    cf = contactLaws::granularContact(g, par, dt, hist.xi, hist.hMax);
 
     return true;
 }
@@ -771,13 +814,13 @@ void Foam::GranularCollision<CloudType>::buildList()
 
     // Histories of the touching pairs of the old list (indices are stable
     // within a fluid step), and those waiting from the parcels' records
-    std::unordered_map<std::uint64_t, vector> oldXi;
+    std::unordered_map<std::uint64_t, pairHistory> oldXi;
     oldXi.swap(pendingXi_);
     for (label i = 0; i + 1 < first_.size(); ++i)
     {
         for (label k = first_[i]; k < first_[i+1]; ++k)
         {
-            if (magSqr(xi_[k]) > 0)
+            if (xi_[k].held())
             {
                 oldXi[pairKey(i, nbr_[k])] = xi_[k];
             }
@@ -905,7 +948,10 @@ void Foam::GranularCollision<CloudType>::buildList()
                         {
                             nbr_.append(j);
                             const auto it = oldXi.find(pairKey(i, j));
-                            xi_.append(it == oldXi.end() ? Zero : it->second);
+                            xi_.append
+                            (
+                                it == oldXi.end() ? pairHistory() : it->second
+                            );
                         }
                         else
                         {
@@ -913,10 +959,19 @@ void Foam::GranularCollision<CloudType>::buildList()
                             // smaller identity
                             haloNbr_.append(j);
                             const auto it = oldHaloXi.find(haloPair{i, id_[j]});
-                            const vector xi
-                            (
-                                it == oldHaloXi.end() ? Zero : it->second
-                            );
+                            pairHistory xi;
+                            if (it != oldHaloXi.end())
+                            {
+                                // A record from the parcel: decoded now that
+                                // the halo's (start) position is known
+                                xi =
+                                    it->second.hMax < 0
+                                  ? decodeRecord
+                                    (
+                                        it->second.xi, pairNormal(i, j)
+                                    )
+                                  : it->second;
+                            }
                             haloXi_.append(id_[j] < id_[i] ? -xi : xi);
                         }
                     }
@@ -1546,18 +1601,23 @@ void Foam::GranularCollision<CloudType>::collide()
                             i,
                             key(rec.origProcOfOther(), rec.origIdOfOther())
                         }
-                    ] = rec.collisionData();
+                    ] =
+                        coeffs_.cohesionAreaMaximum()
+                      ? pairHistory(rec.collisionData(), -1)
+                      : pairHistory(rec.collisionData(), 0);
                 }
                 continue;
             }
             const label j = it->second;
             if (i < j)
             {
-                pendingXi_[pairKey(i, j)] = rec.collisionData();
+                pendingXi_[pairKey(i, j)] =
+                    decodeRecord(rec.collisionData(), pairNormal(i, j));
             }
             else if (!pendingXi_.count(pairKey(j, i)))
             {
-                pendingXi_[pairKey(j, i)] = -rec.collisionData();
+                pendingXi_[pairKey(j, i)] =
+                    -decodeRecord(rec.collisionData(), pairNormal(i, j));
             }
         }
 
@@ -1818,17 +1878,19 @@ void Foam::GranularCollision<CloudType>::collide()
             }
             parcelType& pJ = *parcels[j];
 
+            const vector nIJ(pairNormal(i, j));
+
             pI.collisionRecords().matchPairRecord
             (
                 pJ.origProc(),
                 pJ.origId()
-            ).collisionData() = xi_[k];
+            ).collisionData() = encodeRecord(xi_[k], nIJ);
 
             pJ.collisionRecords().matchPairRecord
             (
                 pI.origProc(),
                 pI.origId()
-            ).collisionData() = -xi_[k];
+            ).collisionData() = encodeRecord(-xi_[k], -nIJ);
         }
 
         // A halo pair's record on this side, with I = the own particle
@@ -1844,7 +1906,12 @@ void Foam::GranularCollision<CloudType>::collide()
             (
                 keyProc(id_[j]),
                 keyId(id_[j])
-            ).collisionData() = id_[j] < id_[i] ? -haloXi_[k] : haloXi_[k];
+            ).collisionData() =
+                encodeRecord
+                (
+                    id_[j] < id_[i] ? -haloXi_[k] : haloXi_[k],
+                    pairNormal(i, j)
+                );
         }
 
         for (label wi = 0; wi < nW; ++wi)

@@ -273,7 +273,40 @@ class GranularCollision
             }
         };
 
-        typedef std::unordered_map<haloPair, vector, haloPairHash> haloXiMap;
+        //- A pair's contact history: the tangential spring xi of eq. 10 and
+        //  the largest overlap hMax of cohesionArea maximum (0 otherwise)
+        struct pairHistory
+        {
+            vector xi;
+            scalar hMax;
+
+            pairHistory()
+            :
+                xi(Zero),
+                hMax(0)
+            {}
+
+            pairHistory(const vector& x, const scalar h)
+            :
+                xi(x),
+                hMax(h)
+            {}
+
+            //- The history as the partner sees it: xi changes sign
+            pairHistory operator-() const
+            {
+                return pairHistory(-xi, hMax);
+            }
+
+            //- Anything to keep
+            bool held() const
+            {
+                return hMax > 0 || magSqr(xi) > 0;
+            }
+        };
+
+        typedef std::unordered_map<haloPair, pairHistory, haloPairHash>
+            haloXiMap;
 
 
     // Private data
@@ -380,7 +413,7 @@ class GranularCollision
             DynamicList<label> nbr_;
 
             //- Tangential history of each list entry (law's xi, I = i)
-            DynamicList<vector> xi_;
+            DynamicList<pairHistory> xi_;
 
             //- Wall histories, nWalls per particle
             DynamicList<vector> wallXi_;
@@ -395,7 +428,7 @@ class GranularCollision
             DynamicList<label> binNext_;
 
             //- Histories waiting for the first list build (from records)
-            std::unordered_map<std::uint64_t, vector> pendingXi_;
+            std::unordered_map<std::uint64_t, pairHistory> pendingXi_;
 
 
         // Halos (parallel runs): entries n .. n + nHalo - 1 of x_, v_,
@@ -423,10 +456,11 @@ class GranularCollision
             //  evaluation order (I = the smaller identity)
             DynamicList<label> haloFirst_;
             DynamicList<label> haloNbr_;
-            DynamicList<vector> haloXi_;
+            DynamicList<pairHistory> haloXi_;
 
             //- Histories of own-halo pairs waiting for the first list
-            //  build, with I = the own particle
+            //  build, with I = the own particle; hMax < 0 marks a record
+            //  not decoded yet (the halo's position was unknown)
             haloXiMap pendingHaloXi_;
 
             //- Largest radius over all processors [m]
@@ -514,11 +548,32 @@ class GranularCollision
             const label J,
             contactLaws::contactParameters& par,
             const scalar dt,
-            vector& xi,
+            pairHistory& hist,
             scalar& vn2Max,
             contactLaws::contactGeometry& g,
             contactLaws::contactForce& cf
         ) const;
+
+        //- A pair history as stored in the record of I about J: the
+        //  tangential history, plus hMax along the unit normal nIJ from J
+        //  to I (cohesionArea maximum; xi lies in the tangent plane, so the
+        //  normal component is free). Records are written and read with the
+        //  particles at the same positions, so nIJ is the same both times
+        inline vector encodeRecord
+        (
+            const pairHistory& hist,
+            const vector& nIJ
+        ) const;
+
+        //- The history from a record of I about J (encodeRecord's inverse)
+        inline pairHistory decodeRecord
+        (
+            const vector& rec,
+            const vector& nIJ
+        ) const;
+
+        //- Unit normal from particle J to particle I
+        inline vector pairNormal(const label I, const label J) const;
 
         //- The moment of the coupled impulses about their cells' centres,
         //  <cloud>:UTransMoment [kg m^2/s] (found, or made and registered):

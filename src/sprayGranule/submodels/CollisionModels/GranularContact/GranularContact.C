@@ -20,7 +20,20 @@ Foam::GranularContact<CloudType>::GranularContact
     PairModel<CloudType>(dict, cloud, typeName),
     coeffs_(this->coeffDict()),
     started_(false)
-{}
+{
+    // The stock collision records hold one vector per pair, the tangential
+    // history: the overlap history of cohesionArea maximum has no place
+    if (coeffs_.cohesionAreaMaximum())
+    {
+        FatalIOErrorInFunction(this->coeffDict())
+            << "Entry 'cohesionArea maximum' in dictionary "
+            << this->coeffDict().name() << " needs the granularCollision"
+            << " engine (collisionModel granularCollision), which keeps"
+            << " each contact's largest overlap; the pairCollision path"
+            << " supports cohesionArea current only" << nl
+            << exit(FatalIOError);
+    }
+}
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //

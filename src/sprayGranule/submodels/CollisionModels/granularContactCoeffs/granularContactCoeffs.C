@@ -98,6 +98,13 @@ Foam::granularContactCoeffs::granularContactCoeffs(const dictionary& dict)
             " time; more would overflow the sub-cycle count)"
         )
     ),
+    cohesionAreaMaximum_
+    (
+        sprayGranule::readChoiceOrDefault
+        (
+            dict, "cohesionArea", wordList{"current", "maximum"}, "current"
+        ) == "maximum"
+    ),
     nSubCyclesOld_(-1),
     vRef_(0),
     tRef_(-GREAT),
@@ -138,6 +145,7 @@ Foam::granularContactCoeffs::granularContactCoeffs
     omegaWet_(c.omegaWet_),
     omegaDry_(c.omegaDry_),
     collisionResolutionSteps_(c.collisionResolutionSteps_),
+    cohesionAreaMaximum_(c.cohesionAreaMaximum_),
     nSubCyclesOld_(c.nSubCyclesOld_),
     vRef_(c.vRef_),
     tRef_(c.tRef_),
@@ -215,6 +223,7 @@ Foam::contactLaws::contactParameters Foam::granularContactCoeffs::parameters
     p.mu = mu_;
     p.omega =
         contactLaws::effectiveCohesion(alphaI, alphaJ, omegaWet_, omegaDry_);
+    p.cohesionAreaMaximum = cohesionAreaMaximum_;
     return p;
 }
 

@@ -33,6 +33,18 @@ Description
     balance (2/3) Ebar sqrt(rBar) h^{3/2} = omega A(h)). Without v_coh a
     cohesive packing at rest would get a single sub-cycle and explode.
 
+    cohesionArea: the area of eq. 9. current (the paper's literal law) is
+    the present intersection: a dry bond between particles of E = 1e7 Pa
+    then resists at most 2e-9 / 6e-8 / 7e-7 N at omega = 50 / 150 / 350
+    kN/m^2 (contactLaws::cohesionPullOff). maximum is the intersection at
+    the largest overlap the contact has had since it formed (plastic
+    flattening of the lumps of primary particles; intersectionCohesion.H):
+    a bond then resists omega A(h_max) until the spheres part. Only the
+    granularCollision engine keeps the overlap history (in the pair's
+    collision record, next to the tangential one); the stock pair path
+    (pairCollision with granularContact) refuses maximum. Walls always use
+    the present area.
+
     Restart: the remembered impact speed, its time and the stored-energy
     speed of the last fluid step are part of the state of the run. They are
     written with every time directory to
@@ -52,6 +64,7 @@ Usage
         omegaWet    20e3;   // omega_i, cohesion in the liquid [N/m^2]
         omegaDry    150e3;  // omega_o, cohesion outside [N/m^2]
         collisionResolutionSteps 50; // steps per contact time (optional)
+        cohesionArea current;        // or maximum (optional)
     }
     \endverbatim
 
@@ -65,6 +78,7 @@ Usage
         omegaWet    | wet cohesion omega_i [N/m^2], >= 0       | yes |
         omegaDry    | dry cohesion omega_o [N/m^2], >= 0       | yes |
         collisionResolutionSteps | steps per contact, 1..1e6   | no  | 50
+        cohesionArea | current or maximum (below)             | no  | current
     \endtable
 
 SourceFiles
@@ -116,6 +130,10 @@ class granularContactCoeffs
 
         //- Collision steps per contact time [-]
         scalar collisionResolutionSteps_;
+
+        //- Cohesion on the largest intersection the contact has had
+        //  (cohesionArea maximum) instead of the present one
+        bool cohesionAreaMaximum_;
 
         //- Sub-cycles printed last (to print only changes)
         mutable label nSubCyclesOld_;
@@ -196,6 +214,12 @@ public:
         scalar collisionResolutionSteps() const
         {
             return collisionResolutionSteps_;
+        }
+
+        //- True for cohesionArea maximum
+        bool cohesionAreaMaximum() const
+        {
+            return cohesionAreaMaximum_;
         }
 
         //- Ebar = E/(1 - nu^2) of eq. 7 [Pa]
