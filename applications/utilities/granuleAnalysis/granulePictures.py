@@ -179,7 +179,12 @@ def main():
         # Cut open like the particles, so that they show through
         surf = cut_open(surf, c)
         sdisp = Show(surf, view)
-        ColorBy(sdisp, None)
+        try:
+            ColorBy(sdisp, None)
+        except RuntimeError:
+            # An empty surface (no cell above 0.5 left at the end of the
+            # drying) has no array association to clear
+            pass
         sdisp.DiffuseColor = [0.2, 0.7, 0.3]
         sdisp.Opacity = 0.35
         print("granulePictures: liquid surface %s = 0.5 at t = %s"
