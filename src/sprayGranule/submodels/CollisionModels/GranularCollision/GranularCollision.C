@@ -1322,6 +1322,18 @@ Foam::GranularCollision<CloudType>::GranularCollision
     }
 
     setWalls(this->coeffDict());
+
+    Info<< typeName << ": cohesion (eq. 9) on "
+        << (
+               coeffs_.cohesionAreaMaximum()
+             ? "the largest intersection each contact has had"
+               " (cohesionArea maximum)"
+             : "the present intersection (cohesionArea current)"
+           )
+        << "; capillary force in the sub-steps "
+        << (capillaryLinear_ ? "linear" : "frozen")
+        << ", drag share " << (dragConservative_ ? "conservative" : "stock")
+        << endl;
 }
 
 
