@@ -12,6 +12,12 @@
 
 void Foam::correctCloudDrag(sprayGranuleCloud& cloud, const volVectorField& U)
 {
+    // An inactive cloud (solution { active false; }) builds no submodels
+    if (!cloud.solution().active())
+    {
+        return;
+    }
+
     auto* enginePtr =
         dynamic_cast<GranularCollision<sprayGranuleCloud>*>
         (
