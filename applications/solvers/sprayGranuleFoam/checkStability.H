@@ -156,11 +156,13 @@
         }
 
         // Largest overlap h/min(r_i, r_j), pairs from a cell list of
-        // cells 2 r_max wide (every touching pair in 27 cells)
+        // cells 2 r_max wide (every touching pair in 27 cells). Without a
+        // collision model particles pass through each other by design:
+        // their overlaps say nothing about the contacts
         scalar hMax = 0;
         scalar rBarAtMax = 0;
         scalar rMinAtMax = 0;
-        if (xs.size() > 1)
+        if (cm != "none" && xs.size() > 1)
         {
             const scalar rMax = max(rs);
             const scalar w = 2*rMax;
@@ -267,7 +269,9 @@
                 << " omega or sigma" << exit(FatalError);
         }
 
-        Info<< "Stability: max overlap h/r = " << hMax << ", max parcel speed "
+        Info<< "Stability: max overlap h/r = " << hMax
+            << (cm == "none" ? " (collisionModel none: not checked)" : "")
+            << ", max parcel speed "
             << vMax << " m/s, alpha in [" << alphaMinNow << ", "
             << alphaMaxNow << "]" << endl;
     }
