@@ -85,7 +85,7 @@ inline contactForce granularContact
     if (p.cohesionAreaMaximum)
     {
         cohesionAreaHistory(g, hMax);
-        f.Fc = cohesionForce(g, p.omega, cohesionArea(g, true, hMax));
+        f.Fc = cohesionForce(g, p.omega, cohesionArea(g, hMax));
     }
     else
     {
@@ -108,8 +108,9 @@ inline contactForce granularContact
 }
 
 
-//- The law for a caller that keeps no overlap history (the present-area
-//  cohesion only: p.cohesionAreaMaximum must be false)
+//- The law for a caller that keeps no overlap history (walls, the stock
+//  pair path): a history that starts afresh at every call is the present
+//  area, whatever p.cohesionAreaMaximum says
 inline contactForce granularContact
 (
     const contactGeometry& g,
@@ -119,9 +120,7 @@ inline contactForce granularContact
 )
 {
     scalar hMax = 0;
-    contactParameters q(p);
-    q.cohesionAreaMaximum = false;
-    return granularContact(g, q, dt, xi, hMax);
+    return granularContact(g, p, dt, xi, hMax);
 }
 
 

@@ -74,16 +74,11 @@ inline void cohesionAreaHistory(const contactGeometry& g, scalar& hMax)
 }
 
 
-//- The area eq. 9 uses [m^2]: the present intersection's, or (maximum)
-//  the intersection at the largest overlap h_max >= g.h the pair has had
-inline scalar cohesionArea
-(
-    const contactGeometry& g,
-    const bool maximum,
-    const scalar hMax
-)
+//- The area of cohesionArea maximum [m^2]: the intersection at the largest
+//  overlap h_max >= g.h the pair has had (the present one while loading)
+inline scalar cohesionArea(const contactGeometry& g, const scalar hMax)
 {
-    if (!maximum || hMax <= g.h)
+    if (hMax <= g.h)
     {
         return g.area;
     }
