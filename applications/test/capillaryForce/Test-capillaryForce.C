@@ -20,7 +20,7 @@ Description
 
 \*---------------------------------------------------------------------------*/
 
-#include "capillaryForce.H"
+#include "capillaryLaw.H"
 
 #include <gtest/gtest.h>
 #include <cmath>

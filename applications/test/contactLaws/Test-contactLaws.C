@@ -17,7 +17,7 @@ Description
 
 #include <gtest/gtest.h>
 
-#include "granularContactLaw.H"
+#include "contactLaw.H"
 
 using namespace Foam;
 using namespace Foam::contactLaws;
@@ -97,7 +97,7 @@ contactForce applyContact
 {
     const contactGeometry g =
         makeContactGeometry(a.x, b.x, a.r, b.r, a.v, b.v, a.w, b.w);
-    const contactForce cf = granularContact(g, p, dt, xi, hMax);
+    const contactForce cf = contactLaw(g, p, dt, xi, hMax);
     const vector F(cf.total());
     a.f = F;
     b.f = -F;
@@ -444,8 +444,8 @@ TEST(contact, antisymmetric)
             makeContactGeometry(xI, xJ, 1e-5, 1e-5, vI, vJ, wI, wJ);
         const contactGeometry gJI =
             makeContactGeometry(xJ, xI, 1e-5, 1e-5, vJ, vI, wJ, wI);
-        const contactForce fIJ = granularContact(gIJ, p, 1e-8, xiIJ);
-        const contactForce fJI = granularContact(gJI, p, 1e-8, xiJI);
+        const contactForce fIJ = contactLaw(gIJ, p, 1e-8, xiIJ);
+        const contactForce fJI = contactLaw(gJI, p, 1e-8, xiJI);
         ASSERT_EQ(fIJ.total(), -fJI.total());
         ASSERT_EQ(xiIJ, -xiJI);
     }
@@ -639,7 +639,7 @@ TEST(cohesion, maximumAreaKeepsTheLargestIntersection)
             Zero, Zero, Zero, Zero
         );
         vector xi(Zero);
-        return granularContact(g, p, 1e-9, xi, hMax).Fc.x();
+        return contactLaw(g, p, 1e-9, xi, hMax).Fc.x();
     };
 
     const scalar h1 = 0.01*r0;
@@ -678,7 +678,7 @@ TEST(cohesion, maximumAreaKeepsTheLargestIntersection)
         Zero, Zero, Zero, Zero
     );
     vector xi(Zero);
-    EXPECT_NEAR(granularContact(g, pMax, 1e-9, xi).Fc.x()/(omega*A01), 1.0, 1e-12);
+    EXPECT_NEAR(contactLaw(g, pMax, 1e-9, xi).Fc.x()/(omega*A01), 1.0, 1e-12);
 }
 
 
@@ -780,7 +780,7 @@ TEST(friction, slidingSphereRollsAtFiveSevenths)
         (
             a.x, xWall, a.r, rWall, a.v, Zero, a.w, Zero
         );
-        const contactForce cf = granularContact(g, p, dt, xi);
+        const contactForce cf = contactLaw(g, p, dt, xi);
         a.f = vector(cf.Ft.x(), cf.Ft.y(), 0);
         a.t = (-a.r*g.n) ^ cf.Ft;
         Espring = 0.5*tangentialStiffness(g, p.kappa)*magSqr(xi);

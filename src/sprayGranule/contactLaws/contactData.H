@@ -13,8 +13,8 @@ Description
         \verbatim
         Breinlinger, Hashibon, Kraft (2015).
         Simulation of the spray drying of single granules: the correlation
-        between the porosity of the granules and the ceramic suspension
-        properties. J. Am. Ceram. Soc. 98(6), 1778-1786.
+        between microscopic forces and granule morphology.
+        J. Am. Ceram. Soc. 98(6), 1778-1786.
         \endverbatim
     in the spirit of LIGGGHTS' SurfacesIntersectData / ForceData: the
     geometry is computed once per contact by the caller (the pair model or a

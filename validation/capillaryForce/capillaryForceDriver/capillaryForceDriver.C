@@ -31,7 +31,7 @@ Description
 #include "fvCFD.H"
 #include "sprayGranuleCloud.H"
 #include "CapillaryForce.H"
-#include "capillaryForce.H"
+#include "capillaryLaw.H"
 #include "OFstream.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

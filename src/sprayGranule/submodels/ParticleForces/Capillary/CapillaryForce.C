@@ -6,7 +6,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "CapillaryForce.H"
-#include "capillaryForce.H"
+#include "capillaryLaw.H"
 #include "checkedRead.H"
 #include "fvcGrad.H"
 #include "IOdictionary.H"

@@ -14,8 +14,8 @@ Description
         \verbatim
         Breinlinger, Hashibon, Kraft (2015).
         Simulation of the spray drying of single granules: the correlation
-        between the porosity of the granules and the ceramic suspension
-        properties. J. Am. Ceram. Soc. 98(6), 1778-1786.
+        between microscopic forces and granule morphology.
+        J. Am. Ceram. Soc. 98(6), 1778-1786.
         \endverbatim
     with the relative velocity, as the paper's text asks:
         \f[

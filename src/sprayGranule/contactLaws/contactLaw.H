@@ -24,7 +24,7 @@ Description
         if (g.h > 0)
         {
             contactLaws::contactForce f =
-                contactLaws::granularContact(g, params, dt, xi, hMax);
+                contactLaws::contactLaw(g, params, dt, xi, hMax);
         }
     \endverbatim
 
@@ -33,8 +33,8 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef contactLaws_granularContactLaw_H
-#define contactLaws_granularContactLaw_H
+#ifndef contactLaws_contactLaw_H
+#define contactLaws_contactLaw_H
 
 #include "contactData.H"
 #include "hertzNormal.H"
@@ -54,7 +54,7 @@ namespace contactLaws
 //  history and hMax its largest overlap (both updated; hMax is used by
 //  p.cohesionAreaMaximum only). Zero forces and cleared histories without
 //  overlap.
-inline contactForce granularContact
+inline contactForce contactLaw
 (
     const contactGeometry& g,
     const contactParameters& p,
@@ -111,7 +111,7 @@ inline contactForce granularContact
 //- The law for a caller that keeps no overlap history (walls, the stock
 //  pair path): a history that starts afresh at every call is the present
 //  area, whatever p.cohesionAreaMaximum says
-inline contactForce granularContact
+inline contactForce contactLaw
 (
     const contactGeometry& g,
     const contactParameters& p,
@@ -120,7 +120,7 @@ inline contactForce granularContact
 )
 {
     scalar hMax = 0;
-    return granularContact(g, p, dt, xi, hMax);
+    return contactLaw(g, p, dt, xi, hMax);
 }
 
 

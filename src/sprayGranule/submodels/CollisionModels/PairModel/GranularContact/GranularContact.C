@@ -7,6 +7,7 @@
 
 #include "GranularContact.H"
 #include "parcelAlpha.H"
+#include "pointBins.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -19,6 +20,7 @@ Foam::GranularContact<CloudType>::GranularContact
 :
     PairModel<CloudType>(dict, cloud, typeName),
     coeffs_(this->coeffDict()),
+    steps_(coeffs_),
     started_(false)
 {
     // The stock collision records hold one vector per pair, the tangential
@@ -42,45 +44,47 @@ template<class CloudType>
 void Foam::GranularContact<CloudType>::noteInitialOverlaps() const
 {
     typedef typename CloudType::parcelType parcelType;
-
     const CloudType& cloud = this->owner();
-
-    if (cloud.size() > maxDirectCheck)
+    if (cloud.size() < 2)
     {
-        Info<< typeName << ": more than " << maxDirectCheck << " parcels on"
-            << " a processor; the initial overlaps are not checked, the"
-            << " first step's sub-cycles ignore them" << endl;
         return;
     }
 
     DynamicList<const parcelType*> ps(cloud.size());
+    pointField x(cloud.size());
+    scalar dMax = 0;
     for (const parcelType& p : cloud)
     {
+        x[ps.size()] = p.position();
+        dMax = max(dMax, p.d());
         ps.append(&p);
     }
 
-    forAll(ps, i)
-    {
-        const parcelType& pA = *ps[i];
-        for (label j = i + 1; j < ps.size(); ++j)
+    pointBins bins(pointBins::covering(boundBox(x, false), dMax, x.size()));
+    bins.build(x);
+    bins.forAllPairsWithin
+    (
+        x,
+        [&](const label i, const label j)
         {
+            return 0.5*(ps[i]->d() + ps[j]->d());
+        },
+        [&](const label i, const label j)
+        {
+            const parcelType& pA = *ps[i];
             const parcelType& pB = *ps[j];
-            const scalar dMax = 0.5*(pA.d() + pB.d());
-            if (magSqr(pA.position() - pB.position()) < sqr(dMax))
-            {
-                coeffs_.noteContact
+            steps_.noteContact
+            (
+                contactLaws::makeContactGeometry
                 (
-                    contactLaws::makeContactGeometry
-                    (
-                        pA.position(), pB.position(),
-                        0.5*pA.d(), 0.5*pB.d(),
-                        Zero, Zero, Zero, Zero
-                    ),
-                    pA.mass()*pB.mass()/(pA.mass() + pB.mass())
-                );
-            }
+                    pA.position(), pB.position(),
+                    0.5*pA.d(), 0.5*pB.d(),
+                    Zero, Zero, Zero, Zero
+                ),
+                pA.mass()*pB.mass()/(pA.mass() + pB.mass())
+            );
         }
-    }
+    );
 }
 
 
@@ -104,7 +108,7 @@ Foam::label Foam::GranularContact<CloudType>::nSubCycles() const
         started_ = true;
     }
 
-    return coeffs_.nSubCycles(typeName, this->owner(), false);
+    return steps_.nSubCycles(typeName, this->owner(), false);
 }
 
 
@@ -134,7 +138,7 @@ void Foam::GranularContact<CloudType>::evaluatePair
         return;
     }
 
-    coeffs_.noteContact(g, pA.mass()*pB.mass()/(pA.mass() + pB.mass()));
+    steps_.noteContact(g, pA.mass()*pB.mass()/(pA.mass() + pB.mass()));
 
     vector& xiAB =
         pA.collisionRecords().matchPairRecord
@@ -143,7 +147,7 @@ void Foam::GranularContact<CloudType>::evaluatePair
             pB.origId()
         ).collisionData();
 
-    const contactLaws::contactForce cf = contactLaws::granularContact
+    const contactLaws::contactForce cf = contactLaws::contactLaw
     (
         g,
         coeffs_.parameters(parcelAlpha(pA), parcelAlpha(pB)),

@@ -8,8 +8,8 @@ Description
         \verbatim
         Breinlinger, Hashibon, Kraft (2015).
         Simulation of the spray drying of single granules: the correlation
-        between the porosity of the granules and the ceramic suspension
-        properties. J. Am. Ceram. Soc. 98(6), 1778-1786.
+        between microscopic forces and granule morphology.
+        J. Am. Ceram. Soc. 98(6), 1778-1786.
         \endverbatim
     the integral of the surface tension over the contact line (Scheludko;
     Nutt 1960):
@@ -52,8 +52,8 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef contactLaws_capillaryForce_H
-#define contactLaws_capillaryForce_H
+#ifndef contactLaws_capillaryLaw_H
+#define contactLaws_capillaryLaw_H
 
 #include "scalar.H"
 #include "vector.H"

@@ -19,8 +19,8 @@ Description
         \verbatim
         Breinlinger, T., Hashibon, A., Kraft, T. (2015).
         Simulation of the spray drying of single granules: the correlation
-        between the porosity of the granules and the ceramic suspension
-        properties. J. Am. Ceram. Soc. 98(6), 1778-1786.
+        between microscopic forces and granule morphology.
+        J. Am. Ceram. Soc. 98(6), 1778-1786.
         \endverbatim
 
     The force laws are the pure functions of contactLaws/ (unit-tested in
@@ -43,7 +43,7 @@ Description
     The sub-cycles follow the Hertz contact time at the largest of the
     relative surface speed, the speed of the cohesive well and the speed
     equivalent to the largest elastic energy stored in a contact
-    (granularContactCoeffs). For the first step, before any contact has
+    (subCycleChoice). For the first step, before any contact has
     been evaluated, the initial overlaps are checked over all local pairs
     once, so that a compressed start is resolved from its first step.
 
@@ -97,7 +97,7 @@ SourceFiles
 #define GranularContact_H
 
 #include "PairModel.H"
-#include "granularContactCoeffs.H"
+#include "subCycleChoice.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -115,8 +115,9 @@ class GranularContact
 {
     // Private data
 
-        //- The checked coefficients and the sub-cycle choice
-        granularContactCoeffs coeffs_;
+        //- The checked coefficients and their sub-cycle choice
+        contactLawCoeffs coeffs_;
+        subCycleChoice steps_;
 
         //- True once the first sub-cycle choice has been made
         mutable bool started_;
@@ -126,14 +127,8 @@ class GranularContact
 
         //- Before the first step no contact has been evaluated: note the
         //  stored elastic energy of the initial overlaps directly (all
-        //  local pairs, once; skipped above maxDirectCheck parcels)
+        //  local pairs, once)
         void noteInitialOverlaps() const;
-
-
-    // Private static data
-
-        //- Largest local cloud for the one-off all-pairs overlap check
-        static const label maxDirectCheck = 20000;
 
 
 public:
@@ -155,7 +150,7 @@ public:
     // Member Functions
 
         //- The coefficients
-        const granularContactCoeffs& coeffs() const
+        const contactLawCoeffs& coeffs() const
         {
             return coeffs_;
         }
@@ -164,7 +159,7 @@ public:
         virtual bool controlsTimestep() const;
 
         //- Sub-cycles from the Hertz contact time at the largest relative
-        //  speed (see granularContactCoeffs)
+        //  speed (see subCycleChoice)
         virtual label nSubCycles() const;
 
         //- Forces and torques of the contact between pA and pB

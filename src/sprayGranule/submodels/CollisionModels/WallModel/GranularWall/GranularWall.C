@@ -41,7 +41,7 @@ void Foam::GranularWall<CloudType>::evaluateSite
         g.area = 0;
     }
 
-    coeffs_.noteContact(g, p.mass());
+    steps_.noteContact(g, p.mass());
 
     // The wall record is keyed by the site's position relative to the
     // particle, as in OpenFOAM's wall models
@@ -51,7 +51,7 @@ void Foam::GranularWall<CloudType>::evaluateSite
 
     const scalar alpha = parcelAlpha(p);
 
-    const contactLaws::contactForce cf = contactLaws::granularContact
+    const contactLaws::contactForce cf = contactLaws::contactLaw
     (
         g,
         coeffs_.parameters(alpha, alpha),
@@ -74,7 +74,8 @@ Foam::GranularWall<CloudType>::GranularWall
 )
 :
     WallModel<CloudType>(dict, cloud, typeName),
-    coeffs_(this->coeffDict())
+    coeffs_(this->coeffDict()),
+    steps_(coeffs_)
 {}
 
 
@@ -102,7 +103,7 @@ Foam::label Foam::GranularWall<CloudType>::nSubCycles() const
 {
     // Against a wall m* = m and rBar = r; the relative speed is the
     // particle's own
-    return coeffs_.nSubCycles(typeName, this->owner(), true);
+    return steps_.nSubCycles(typeName, this->owner(), true);
 }
 
 

@@ -43,7 +43,7 @@ Usage
     }
     \endverbatim
 
-    Keywords: see granularContactCoeffs.H (all mandatory except
+    Keywords: see contactLawCoeffs.H (all mandatory except
     collisionResolutionSteps, default 50).
 
 SourceFiles
@@ -55,7 +55,7 @@ SourceFiles
 #define GranularWall_H
 
 #include "WallModel.H"
-#include "granularContactCoeffs.H"
+#include "subCycleChoice.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -73,8 +73,9 @@ class GranularWall
 {
     // Private data
 
-        //- The checked coefficients and the sub-cycle choice
-        granularContactCoeffs coeffs_;
+        //- The checked coefficients and their sub-cycle choice
+        contactLawCoeffs coeffs_;
+        subCycleChoice steps_;
 
 
     // Private Member Functions

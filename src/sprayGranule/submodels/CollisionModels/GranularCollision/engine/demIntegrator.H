@@ -1,0 +1,277 @@
+/*---------------------------------------------------------------------------*\
+  sprayGranuleFoam: drying of a single droplet of ceramic suspension
+  Copyright (C) 2026 sprayGranuleFoam developers
+  License: GNU General Public License v3 or later (see LICENSE)
+
+Class
+    Foam::demIntegrator
+
+Description
+    The DEM engine's sub-steps over one fluid step, on arrays: the
+    particles (demParticles), their neighbour list (verletList), the halo
+    of a parallel run (particleHalo), the wall planes (wallPlanes) and the
+    linearised capillary surface (linearisedSurface).
+
+    Velocity Verlet with the contact forces of the law (contactLaws/
+    contactLaw.H, the same pure functions as the pair model
+    granularContact) plus the fluid force Fexp - Sp v: its explicit part
+    frozen at the start of the fluid step, its implicit part (Stokes drag)
+    integrated implicitly in each half-step, so a drag relaxation time far
+    below the sub-step stays stable; the capillary force moves with the
+    particle against the linearised surface. The list is rebuilt (with the
+    halos, on all processors together) once a particle has moved more than
+    half the skin. With a coupled cloud every particle's coupled impulse J
+    is summed exactly as the half-kicks apply it, so the carrier can get
+    exactly the momentum the particles lost.
+
+    The sub-step is either fixed for the fluid step (the caller's count,
+    the stock path's choice: subCycleChoice) or, adaptive, chosen before
+    every sub-step: the Hertz contact time of the smallest pair at the
+    largest relative normal speed among the touching or approaching pairs
+    of the list, at least the cohesive-well speed, over
+    collisionResolutionSteps; capped by rayleighFraction times the Rayleigh
+    time and by the minSubSteps/maxSubSteps bounds. The last step of a
+    fluid step is shortened to end on it.
+
+    The first half-step uses the contact forces of the last sub-step
+    before (the parcels' f and torque), as the stock leapfrog does.
+
+    A pair across processors is evaluated on both sides in the same order
+    (I = the smaller identity) from the same numbers, so both sides carry
+    the same history bit for bit and the forces are exactly opposite. The
+    sums over a particle's contacts come in another order than in serial,
+    so serial and parallel runs agree to round-off.
+
+SourceFiles
+    demIntegrator.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef demIntegrator_H
+#define demIntegrator_H
+
+#include "demParticles.H"
+#include "verletList.H"
+#include "particleHalo.H"
+#include "wallPlanes.H"
+#include "linearisedSurface.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class demIntegrator Declaration
+\*---------------------------------------------------------------------------*/
+
+class demIntegrator
+{
+public:
+
+    //- What the sub-steps of a fluid step did
+    struct stepReport
+    {
+        label nSub;
+        scalar hMin;
+        scalar hMax;
+        label nContacts;
+        label nBuilds;
+    };
+
+    //- The adaptive step's bounds for the cloud's smallest pair
+    struct adaptiveBounds
+    {
+        //- Smallest effective mass [kg] and radius [m]
+        scalar mStar;
+        scalar rBar;
+
+        //- Rayleigh time of the smallest particle [s]
+        scalar tRayleigh;
+    };
+
+
+private:
+
+    // Private data
+
+        //- The pairs' law and their sub-cycle choice
+        const contactLawCoeffs& coeffs_;
+        const subCycleChoice& steps_;
+
+        //- Verlet skin [m]
+        scalar skin_;
+
+        //- Bounds of the sub-step count
+        label minSubSteps_;
+        label maxSubSteps_;
+
+        //- Largest sub-step as a fraction of the Rayleigh time (adaptive)
+        scalar rayleighFraction_;
+
+        //- Largest relative normal speed of the list's approaching or
+        //  touching pairs at the last evaluation [m/s]
+        scalar vnMax_;
+
+        //- The system
+        demParticles particles_;
+        verletList list_;
+        particleHalo halo_;
+        wallPlanes walls_;
+        linearisedSurface surface_;
+
+
+    // Private Member Functions
+
+        //- The law for the pair I, J with history hist; false (history
+        //  cleared, the approach speed noted in vn2Max when adaptive) when
+        //  apart
+        inline bool pairContact
+        (
+            const label I,
+            const label J,
+            contactLaws::contactParameters& par,
+            const scalar dt,
+            pairHistory& hist,
+            const bool adaptive,
+            scalar& vn2Max,
+            contactLaws::contactGeometry& g,
+            contactLaws::contactForce& cf
+        ) const;
+
+        //- Add the contact forces and torques at the current state to F
+        //  and T (which hold the fluid force and zero on entry); the
+        //  histories advance by dt. With note, every contact's stored
+        //  elastic energy goes to the sub-cycle choice. Returns the number
+        //  of touching pairs
+        label evaluateForces
+        (
+            const scalar dt,
+            const bool note,
+            const bool adaptive
+        );
+
+        //- Largest approach speed of the list's pairs (the adaptive first
+        //  step)
+        scalar approachSpeed() const;
+
+        //- Adaptive sub-step from vnMax_ within the user bounds
+        scalar adaptiveStep
+        (
+            const scalar deltaT,
+            const adaptiveBounds& b
+        ) const;
+
+
+public:
+
+    // Constructors
+
+        //- For the law's coefficients and sub-cycle choice, reading the
+        //  walls and the step bounds from the engine's dictionary
+        demIntegrator
+        (
+            const contactLawCoeffs& coeffs,
+            const subCycleChoice& steps,
+            const polyMesh& mesh,
+            const dictionary& dict
+        );
+
+        //- Copy the settings and walls for another law's owner
+        demIntegrator
+        (
+            const demIntegrator& d,
+            const contactLawCoeffs& coeffs,
+            const subCycleChoice& steps
+        );
+
+
+    // Member Functions
+
+        // Access
+
+            demParticles& particles()
+            {
+                return particles_;
+            }
+
+            verletList& list()
+            {
+                return list_;
+            }
+
+            wallPlanes& walls()
+            {
+                return walls_;
+            }
+
+            const wallPlanes& walls() const
+            {
+                return walls_;
+            }
+
+            const verletList& list() const
+            {
+                return list_;
+            }
+
+            linearisedSurface& surface()
+            {
+                return surface_;
+            }
+
+            label minSubSteps() const
+            {
+                return minSubSteps_;
+            }
+
+            label maxSubSteps() const
+            {
+                return maxSubSteps_;
+            }
+
+            //- Set the skin from the largest diameter if not given
+            void setSkin(const scalar dMax)
+            {
+                if (skin_ <= 0)
+                {
+                    skin_ = 0.1*dMax;
+                }
+            }
+
+
+        // Evaluation
+
+            //- Choose the halos (parallel) and build the list and the wall
+            //  candidates; rMaxAll the largest radius over all processors
+            void build(const bool parallel, const scalar rMaxAll);
+
+            //- Pass the list's initial overlaps to the sub-cycle choice (a
+            //  packing that starts compressed has stored energy but no
+            //  speed yet)
+            void noteInitialOverlaps() const;
+
+            //- All sub-steps of the fluid step deltaT: nFixed of them, or
+            //  adaptive (nFixed = 0, within b); coupled: sum the coupled
+            //  impulses J
+            stepReport integrate
+            (
+                const scalar deltaT,
+                const label nFixed,
+                const adaptiveBounds& b,
+                const bool coupled,
+                const bool parallel,
+                const scalar rMaxAll
+            );
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
