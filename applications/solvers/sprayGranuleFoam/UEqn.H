@@ -1,5 +1,5 @@
-// Momentum: interFoam's, plus the cloud's source (eq. 11): the implicit part
-// (drag) in the matrix, the explicit part as the force density cloudForce,
+// Momentum: interFoam's, plus the cloud's source (eq. 11, cloudCoupling): the
+// implicit part (drag) in the matrix, the explicit part as a force density,
 // which also enters the face fluxes of pEqn.H like gravity and surface
 // tension so that the pressure equation balances it.
 MRF.correctBoundaryVelocity(U);
@@ -11,7 +11,7 @@ fvVectorMatrix UEqn
   + turbulence->divDevRhoReff(rho, U)
  ==
     fvOptions(rho, U)
-  + cloudSU()
+  + coupling.SU()
 );
 
 UEqn.relax();
@@ -32,7 +32,7 @@ if (pimple.momentumPredictor())
               - fvc::snGrad(p_rgh)
             ) * mesh.magSf()
         )
-      + cloudForce
+      + coupling.force()
     );
 
     fvOptions.correct(U);

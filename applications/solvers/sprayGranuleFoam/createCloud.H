@@ -62,60 +62,9 @@ else
         << " DEM cloud" << endl;
 }
 
-// Explicit part of the cloud's momentum source, a force density [N/m^3]:
-// eq. 11, the sum of the coupling forces' reactions in a cell over its volume
-volVectorField cloudForce
-(
-    IOobject
-    (
-        "cloudForce",
-        runTime.timeName(),
-        mesh,
-        IOobject::NO_READ,
-        cloudPtr.valid() ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
-    ),
-    mesh,
-    dimensionedVector(dimForce/dimVolume, Zero),
-    extrapolatedCalculatedFvPatchVectorField::typeName
-);
-
-// How the explicit reaction enters: 'cell' (eq. 11 as printed) or
-// 'massWeighted' (spread by mass over the cell and its face neighbours)
-const word cloudCoupling
-(
-    sprayGranule::readChoiceOrDefault
-    (
-        runTime.controlDict(), "cloudCoupling", {"cell", "massWeighted"},
-        "massWeighted"
-    )
-);
-const bool cloudCouplingSpread(cloudCoupling == "massWeighted");
-
-// Where the particles' reaction enters the momentum balance (evolveCloud.H)
-const word cloudForceIn
-(
-    sprayGranule::readChoiceOrDefault
-    (
-        runTime.controlDict(), "cloudForceIn", {"cells", "faces"}, "faces"
-    )
-);
-const bool cloudForceInFaces(cloudForceIn == "faces");
-
-// The torque the reactions have about their cells' centres, which the cell
-// average loses (engine only: couplingTorque.H): 'cells' puts it back as a
-// couple on each cell's neighbourhood (angular momentum kept: validation/
-// momentum); 'none' (default) loses it, and the drying granule with its drop
-// spins at 140-1000 rad/s, rigidly. Not the default because its cell-scale
-// couples, 3x stronger at 3 sigma0, pushed every 3 and 10 sigma0 granule of
-// validation/paperStudies past the overlap limit (none: all 3 sigma0 finish)
-const bool cloudCouplingTorque
-(
-    sprayGranule::readChoiceOrDefault
-    (
-        runTime.controlDict(), "cloudCouplingTorque", {"none", "cells"},
-        "none"
-    ) == "cells"
-);
+// The particles' reaction on the carrier (eq. 11): the momentum matrix
+// source and the force density in the face fluxes (coupling/cloudCoupling.H)
+cloudCoupling coupling(U, rho, cloudPtr.get());
 
 // Print the momentum of carrier and particles every step (momentumReport.H)
 const bool momentumReport
@@ -126,5 +75,5 @@ const bool momentumReport
     )
 );
 
-// Implicit part of the cloud's momentum source (zero without a cloud)
-tmp<fvVectorMatrix> cloudSU(new fvVectorMatrix(U, dimForce));
+// Stop a run before it turns into garbage (stability/stabilityChecks.H)
+const stabilityChecks stability(runTime, cloudPtr.get());

@@ -1,5 +1,5 @@
 // Pressure: interFoam's (static mesh), with the cloud's explicit force
-// density in the body-force flux phig
+// density in the body-force flux phig (cloudCoupling::faceFlux)
 {
     volScalarField rAU("rAU", 1.0/UEqn.A());
     surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
@@ -25,10 +25,8 @@
             surfaceTensionForce
           - ghf*fvc::snGrad(rho)
         )*rAUf*mesh.magSf()
-      // As gravity: the face force times rAUf (the form fvc::flux(rAU*F)
-      // dropped about half of a liquid cell's force on a face to a gas
-      // cell, where rAU is 1000x larger: validation/momentum)
-      + rAUf*(fvc::interpolate(cloudForce) & mesh.Sf())
+      // The particles' impulse, as gravity's
+      + coupling.faceFlux(rAUf)
     );
 
     phiHbyA += phig;

@@ -37,13 +37,12 @@ Description
 #include "sprayGranuleCloud.H"
 #include "evaporationModel.H"
 #include "interfaceCurvature.H"
-#include "massWeightedSpread.H"
-#include "couplingTorque.H"
+#include "cloudCoupling.H"
+#include "stabilityChecks.H"
 #include "checkInjectionPositions.H"
 #include "checkedRead.H"
 #include <chrono>
 #include <ctime>
-#include "correctCloudDrag.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -130,12 +129,12 @@ int main(int argc, char *argv[])
         // semi-implicit drag coupling (exact momentum exchange)
         if (cloudPtr.valid())
         {
-            correctCloudDrag(cloudPtr(), U);
+            coupling.correctParticles(cloudPtr(), U);
         }
 
         #include "evaporationReport.H"
         #include "momentumReport.H"
-        #include "checkStability.H"
+        stability.check(alpha1, U, cloudPtr.get(), sigmaConst.value());
 
         runTime.write();
         #include "writeCompleteMark.H"

@@ -7,11 +7,8 @@ Function
     Foam::parcelAlpha
 
 Description
-    The liquid fraction alpha a parcel carries, for the effective cohesion
-    of eqs. 15-16 (alpha = 1 in the liquid). Parcel types with an alpha()
-    member (SprayGranuleParcel) return it; the stock colliding parcel
-    carries none and counts as dry (alpha = 0, so omega_eff = omegaDry),
-    which is the right value for the verification cases in a gas.
+    The liquid fraction alpha a parcel carries (SprayGranuleParcel), for the
+    effective cohesion of eqs. 15-16 (alpha = 1 in the liquid).
 
 SourceFiles
     (header only)
@@ -21,7 +18,7 @@ SourceFiles
 #ifndef parcelAlpha_H
 #define parcelAlpha_H
 
-#include "basicKinematicCollidingParcel.H"
+#include "scalar.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -36,12 +33,6 @@ inline scalar parcelAlpha(const ParcelType& p)
     return max(p.alpha(), scalar(0));
 }
 
-
-//- The stock parcel carries no alpha: dry
-inline scalar parcelAlpha(const basicKinematicCollidingParcel&)
-{
-    return 0;
-}
 
 } // End namespace Foam
 

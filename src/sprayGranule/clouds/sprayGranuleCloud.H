@@ -14,8 +14,8 @@ Description
     It is basicSprayGranuleCloud: the stock colliding kinematic cloud whose
     parcels carry the liquid fraction alpha (SprayGranuleParcel), so that
     every contact, also across processors, knows both particles' alpha for
-    the effective cohesion of eqs. 15-16. SPRAYGRANULE_PARCEL_ALPHA tells
-    the solver that setParcelAlpha (declared here too) exists.
+    the effective cohesion of eqs. 15-16 (setParcelAlpha, declared here
+    too, sets it).
 
 \*---------------------------------------------------------------------------*/
 
@@ -28,8 +28,6 @@ namespace Foam
 {
     typedef basicSprayGranuleCloud sprayGranuleCloud;
 }
-
-#define SPRAYGRANULE_PARCEL_ALPHA
 
 #include "setParcelAlpha.H"
 

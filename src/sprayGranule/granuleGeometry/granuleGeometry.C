@@ -10,12 +10,11 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "granuleGeometry.H"
+#include "pointBins.H"
 #include "mathematicalConstants.H"
 #include "error.H"
 
-#include <array>
 #include <cmath>
-#include <unordered_map>
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
@@ -221,30 +220,6 @@ Foam::labelList Foam::granuleGeometry::largestCluster
             << exit(FatalError);
     }
 
-    // Bins of the largest contact distance: touching pairs lie in the same
-    // or adjacent bins
-    const scalar bin = 2*(1 + tolerance)*max(max(radii), VSMALL);
-    typedef std::array<long, 3> binKey;
-    struct binHash
-    {
-        size_t operator()(const binKey& k) const
-        {
-            return size_t(k[0]*73856093L ^ k[1]*19349663L ^ k[2]*83492791L);
-        }
-    };
-    std::unordered_map<binKey, DynamicList<label>, binHash> bins;
-    List<binKey> keyOf(n);
-    forAll(centres, i)
-    {
-        binKey k;
-        for (direction d = 0; d < 3; ++d)
-        {
-            k[d] = long(std::floor(centres[i][d]/bin));
-        }
-        keyOf[i] = k;
-        bins[k].append(i);
-    }
-
     // Union-find with path halving
     labelList parent(identity(n));
     const auto find = [&parent](label a)
@@ -257,37 +232,28 @@ Foam::labelList Foam::granuleGeometry::largestCluster
         return a;
     };
 
-    forAll(centres, i)
-    {
-        const binKey& k = keyOf[i];
-        for (long dx = -1; dx <= 1; ++dx)
-        for (long dy = -1; dy <= 1; ++dy)
-        for (long dz = -1; dz <= 1; ++dz)
+    // Bins of the largest contact distance: touching pairs lie in the same
+    // or adjacent bins
+    const scalar reachMax = 2*(1 + tolerance)*max(max(radii), VSMALL);
+    pointBins bins(pointBins::covering(boundBox(centres, false), reachMax, n));
+    bins.build(centres);
+    bins.forAllPairsWithin
+    (
+        centres,
+        [&](const label i, const label j)
         {
-            const auto it = bins.find(binKey{k[0] + dx, k[1] + dy, k[2] + dz});
-            if (it == bins.end())
+            return (1 + tolerance)*(radii[i] + radii[j]);
+        },
+        [&](const label i, const label j)
+        {
+            const label a = find(i);
+            const label b = find(j);
+            if (a != b)
             {
-                continue;
-            }
-            for (const label j : it->second)
-            {
-                if (j <= i)
-                {
-                    continue;
-                }
-                const scalar reach = (1 + tolerance)*(radii[i] + radii[j]);
-                if (magSqr(centres[i] - centres[j]) < sqr(reach))
-                {
-                    const label a = find(i);
-                    const label b = find(j);
-                    if (a != b)
-                    {
-                        parent[a] = b;
-                    }
-                }
+                parent[a] = b;
             }
         }
-    }
+    );
 
     labelList size(n, Zero);
     forAll(centres, i)

@@ -14,6 +14,7 @@ Description
 #include "boundBox.H"
 #include "mathematicalConstants.H"
 #include "error.H"
+#include "pointBins.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -22,77 +23,19 @@ namespace Foam
 namespace
 {
 
-//- Uniform grid of linked lists over a cube: neighbour search in O(N)
-class cellList
+//- The bins of a cube of edge 2*halfWidth about c, no smaller than h (and
+//  at most 200 per edge), visited by descending index within a bin: the
+//  packings' Gauss-Seidel sweeps depend on the order, and the packings of
+//  the tutorials were made with it
+pointBins cubeBins(const point& c, const scalar halfWidth, const scalar h)
 {
-    point origin_;
-    scalar h_;
-    label n_;
-    labelList head_;
-    labelList next_;
+    const scalar h0 = max(h, 2*halfWidth/200);
+    const label n = max(label(2*halfWidth/h0), label(1));
+    const scalar hn = 2*halfWidth/n;
+    return pointBins(c - vector::one*halfWidth, vector::one*hn, n, n, n);
+}
 
-    label index(const scalar x) const
-    {
-        return min(max(label(x/h_), label(0)), n_ - 1);
-    }
-
-public:
-
-    //- Cube of edge 2*halfWidth about c, cells no smaller than h
-    cellList(const point& c, const scalar halfWidth, const scalar h)
-    :
-        origin_(c - vector::one*halfWidth),
-        h_(max(h, 2*halfWidth/200)),
-        n_(max(label(2*halfWidth/h_), label(1))),
-        head_(n_*n_*n_, -1)
-    {
-        h_ = 2*halfWidth/n_;
-    }
-
-    void build(const UList<point>& pts)
-    {
-        head_ = -1;
-        next_.setSize(pts.size());
-        forAll(pts, i)
-        {
-            const label ci = cellOf(pts[i]);
-            next_[i] = head_[ci];
-            head_[ci] = i;
-        }
-    }
-
-    label cellOf(const point& p) const
-    {
-        const vector d = p - origin_;
-        return index(d.x()) + n_*(index(d.y()) + n_*index(d.z()));
-    }
-
-    //- Call f(j) for every particle j in the 27 cells around p
-    template<class Fn>
-    void forNeighbours(const point& p, Fn f) const
-    {
-        const vector d = p - origin_;
-        const label ix = index(d.x()), iy = index(d.y()), iz = index(d.z());
-        for (label kz = max(iz - 1, label(0)); kz <= min(iz + 1, n_ - 1); ++kz)
-        {
-            for (label ky = max(iy-1, label(0)); ky <= min(iy+1, n_-1); ++ky)
-            {
-                for (label kx = max(ix-1, label(0)); kx <= min(ix+1, n_-1); ++kx)
-                {
-                    for
-                    (
-                        label j = head_[kx + n_*(ky + n_*kz)];
-                        j >= 0;
-                        j = next_[j]
-                    )
-                    {
-                        f(j);
-                    }
-                }
-            }
-        }
-    }
-};
+constexpr pointBins::order packingOrder = pointBins::order::descending;
 
 
 //- Put x back between the walls for a particle of radius r
@@ -217,7 +160,7 @@ label relax
 
     scalar lambda = min(scalar(1), std::cbrt(0.25/phiTarget));
 
-    cellList cells(c, R, 2*(1 + inflate)*rMax*1.01);
+    pointBins cells(cubeBins(c, R, 2*(1 + inflate)*rMax*1.01));
 
     for (label sweep = 1; sweep <= maxSweeps; ++sweep)
     {
@@ -227,14 +170,14 @@ label relax
             labelList cellIds(x.size());
             forAll(x, i)
             {
-                cellIds[i] = cells.cellOf(x[i]);
+                cellIds[i] = cells.binOf(x[i]);
             }
             labelList order;
             sortedOrder(cellIds, order);
             x = pointField(x, order);
             radii = scalarField(radii, order);
         }
-        cells.build(x);
+        cells.build(x, packingOrder);
         const scalar s = lambda*(1 + inflate);
 
         scalar maxRel = 0;
@@ -318,12 +261,12 @@ label jitter
 
     // Cells of 2r + 2 delta: every particle that can touch a trial position
     // is within the 27 cells of the list built at the start of the sweep
-    cellList cells(c, R, 2*r + 2*delta);
+    pointBins cells(cubeBins(c, R, 2*r + 2*delta));
     const scalar contactSqr = sqr(2*r);
 
     for (label sweep = 0; sweep < nSweeps; ++sweep)
     {
-        cells.build(x);
+        cells.build(x, packingOrder);
         forAll(x, i)
         {
             const point trial =
@@ -378,8 +321,8 @@ Foam::scalar Foam::granuleGeometry::minimumGap
     const scalar halfWidth = 0.5*cmptMax(bb.span()) + dRef;
     const scalar dMax = max(diameters);
 
-    cellList cells(c, halfWidth, dMax*1.01);
-    cells.build(positions);
+    pointBins cells(cubeBins(c, halfWidth, dMax*1.01));
+    cells.build(positions, packingOrder);
 
     scalar gap = GREAT;
     forAll(positions, i)

@@ -53,7 +53,6 @@ Foam::evaporationModels::diffusionControlled::diffusionControlled
     D_(0),
     cSurface_(0),
     cInfinity_(0),
-    smoothedCurvature_(true),
     nCurvatureSmoothing_(8),
     interfaceBand_(1e-3),
     maxCellFraction_(0.5),
@@ -108,20 +107,14 @@ Foam::evaporationModels::diffusionControlled::diffusionControlled
             << " use evaporationModel none)" << exit(FatalIOError);
     }
 
-    const word curvatureType(coeffs.getOrDefault<word>("curvature", "smoothed"));
-    if (curvatureType == "smoothed")
-    {
-        smoothedCurvature_ = true;
-    }
-    else if (curvatureType == "interface")
-    {
-        smoothedCurvature_ = false;
-    }
-    else
+    // The curvature is always alpha's smoothed one (interfaceCurvature.H);
+    // nCurvatureSmoothing 0 gives alpha's own
+    if (coeffs.found("curvature", keyType::LITERAL))
     {
         FatalIOErrorInFunction(coeffs)
-            << "Entry 'curvature' = " << curvatureType << " in dictionary "
-            << coeffs.name() << " is not one of (smoothed interface)"
+            << "Entry 'curvature' in dictionary " << coeffs.name()
+            << " is no longer read: the curvature is alpha's smoothed one;"
+            << " set nCurvatureSmoothing (0: alpha's own)"
             << exit(FatalIOError);
     }
 
@@ -150,17 +143,6 @@ Foam::evaporationModels::diffusionControlled::diffusionControlled
 Foam::tmp<Foam::volScalarField>
 Foam::evaporationModels::diffusionControlled::curvature() const
 {
-    const fvMesh& mesh = alpha1_.mesh();
-
-    if (!smoothedCurvature_)
-    {
-        return tmp<volScalarField>::New
-        (
-            "kappa",
-            mesh.lookupObject<volScalarField>("interfaceProperties:K")
-        );
-    }
-
     return sprayGranule::smoothedCurvature(alpha1_, nCurvatureSmoothing_);
 }
 

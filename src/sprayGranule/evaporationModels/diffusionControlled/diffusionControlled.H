@@ -45,7 +45,6 @@ Usage
         cSurface            2.4;        // vapour conc. in the film [kg/m^3]
         // or: surfaceTemperature 423.15;  // [K], water Antoine law gives cSurface
         cInfinity           0;          // ambient vapour conc. [kg/m^3]
-        curvature           smoothed;   // smoothed | interface
         nCurvatureSmoothing 8;
         interfaceBand       1e-3;
         maxCellFraction     0.5;
@@ -58,7 +57,6 @@ Usage
         cSurface    | film concentration [kg/m^3], > cInfinity | yes, or surfaceTemperature |
         surfaceTemperature | film temperature [K] (273.16..647) | no |
         cInfinity   | ambient concentration [kg/m^3], >= 0 | yes |
-        curvature   | smoothed or interface                | no  | smoothed
         nCurvatureSmoothing | smoothing passes for kappa   | no  | 8
         interfaceBand | alpha band that receives the sink  | no  | 1e-3
         maxCellFraction | largest share of a cell's liquid per step | no | 0.5
@@ -93,9 +91,6 @@ class diffusionControlled
 
         //- Ambient vapour concentration [kg/m^3]
         scalar cInfinity_;
-
-        //- Use smoothed alpha (true) or interfaceProperties:K for kappa
-        bool smoothedCurvature_;
 
         //- Number of smoothing passes for the curvature
         label nCurvatureSmoothing_;

@@ -8,6 +8,7 @@
 #include "GranularCollision.H"
 #include "cloudExtremes.H"
 #include "checkedRead.H"
+#include "cloudCouplingCoeffs.H"
 #include <chrono>
 #include <ctime>
 
@@ -96,11 +97,7 @@ Foam::GranularCollision<CloudType>::GranularCollision
     started_(false),
     dragConservative_
     (
-        sprayGranule::readChoiceOrDefault
-        (
-            this->coeffDict(), "dragCoupling", {"conservative", "stock"},
-            "conservative"
-        ) == "conservative"
+        cloudCouplingCoeffs(owner.particleProperties()).conservativeDrag
     ),
     rMaxAll_(0),
     nSubSteps_(0),
@@ -108,6 +105,26 @@ Foam::GranularCollision<CloudType>::GranularCollision
     demTime_(0),
     demCpuTime_(0)
 {
+    // Keywords that moved or went: an old case must not run with silent
+    // defaults
+    for (const word key : {"dragCoupling", "capillaryUpdate"})
+    {
+        if (this->coeffDict().found(key, keyType::LITERAL))
+        {
+            FatalIOErrorInFunction(this->coeffDict())
+                << "Entry '" << key << "' in " << this->coeffDict().name()
+                << " is no longer read: "
+                << (
+                       key == "dragCoupling"
+                     ? "write 'drag conservative|stock' in the 'coupling'"
+                       " sub-dictionary of the cloud's properties"
+                     : "the capillary force always moves with the particle"
+                       " in the sub-steps"
+                   )
+                << exit(FatalIOError);
+        }
+    }
+
     Info<< typeName << ": cohesion (eq. 9) on "
         << (
                coeffs_.cohesionAreaMaximum()

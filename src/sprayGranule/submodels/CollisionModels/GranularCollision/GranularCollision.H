@@ -78,7 +78,6 @@ Usage
         rayleighFraction | largest step / Rayleigh time (adaptive) | no | 0.2
         walls       | none or planes (flat wall patches)   | no  | none
         wallCoeffs  | particle-wall coefficients           | no  | the pair ones
-        dragCoupling | conservative or stock (see doc page) | no | conservative
     \endtable
 
 SourceFiles
@@ -179,8 +178,8 @@ class GranularCollision
 
         //- Semi-implicit drag: the carrier's coefficient m (1 - exp(-Sp
         //  dt/m)) with the particles' share handed back after the fluid
-        //  solve (true, 'dragCoupling conservative'), or the stock Sp dt
-        //  and no share ('dragCoupling stock': steadier, not momentum-exact)
+        //  solve (true, cloudCoupling's 'drag conservative'), or the stock
+        //  Sp dt and no share ('drag stock': steadier, not momentum-exact)
         bool dragConservative_;
 
         //- Largest radius over all processors in this fluid step [m]

@@ -39,14 +39,12 @@ Description
     contradicts the cell-averaged coupling, section 2.3).
 
     How the depth d is obtained (keyword depth):
-    - distance (default): a signed distance to the alpha = 0.5 surface is
-      reconstructed on the cells near it every time step: in the cells on
-      either side of a face the surface crosses, the distance along the
-      normal to the crossing point (alpha linear between the two centres);
-      in the next layers by extrapolation along the normal. Stored as
-      capillaryForce:depth.<alpha>, interpolated cellPoint (tet-linear; a
-      distance is linear across a flat surface, so this is exact there) and
-      n is the gradient of that interpolant.
+    - distance (default): the signed distance to the alpha = 0.5 surface,
+      reconstructed on the cells near it every time step
+      (interface/surfaceDistance.H), stored as capillaryForce:depth.<alpha>,
+      interpolated cellPoint (tet-linear; a distance is linear across a
+      flat surface, so this is exact there) and n is the gradient of that
+      interpolant.
     - linear: the printed d = (alpha_p - 0.5)/|grad alpha_p| with alpha the
       cellPoint interpolant and grad alpha its exact gradient in the
       particle's tet; exact only where alpha is linear over the particle.
@@ -183,7 +181,7 @@ private:
         word depthFieldName() const;
 
         //- Rebuild the signed distance to the alpha = 0.5 surface [m] in
-        //  the layers of cells near it, +-GREAT (by phase) elsewhere
+        //  as many layers of cells as a particle needs (surfaceDistance)
         const volScalarField& updateDepthField(const volScalarField& alpha);
 
         //- The alpha field: the registered one, or read from the start

@@ -30,18 +30,18 @@ Description
     so lambda_i = J_i^-1 C_i. Total force and total moment are then
     exactly those of the particles' reactions.
 
-    Used with 'cloudCouplingTorque cells' (system/controlDict); not the
+    Used with 'torque cells' (cloudCoupling); not the
     default: the couples act at the cell scale with up to half a reaction's
     strength, and at 3 and 10 sigma0 they pushed the studies' granules past
     the overlap limit.
 
 SourceFiles
-    couplingTorque.C
+    torqueCouple.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef sprayGranuleCouplingTorque_H
-#define sprayGranuleCouplingTorque_H
+#ifndef sprayGranuleTorqueCouple_H
+#define sprayGranuleTorqueCouple_H
 
 #include "volFields.H"
 
@@ -56,7 +56,7 @@ namespace sprayGranule
 //  [N/m^3] (before any spreading) so that every cell's reaction has the
 //  moment T [N m] about its centre. spread: f is deposited by
 //  massWeightedSpread (its own moment is compensated), else in the cell.
-tmp<volVectorField> couplingCouple
+tmp<volVectorField> torqueCouple
 (
     const volVectorField& f,
     const vectorField& T,

@@ -5,7 +5,7 @@
 
 \*---------------------------------------------------------------------------*/
 
-#include "couplingTorque.H"
+#include "torqueCouple.H"
 #include "massWeightedSpread.H"
 #include "fvMesh.H"
 #include "extrapolatedCalculatedFvPatchFields.H"
@@ -14,7 +14,7 @@
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-Foam::tmp<Foam::volVectorField> Foam::sprayGranule::couplingCouple
+Foam::tmp<Foam::volVectorField> Foam::sprayGranule::torqueCouple
 (
     const volVectorField& f,
     const vectorField& T,
