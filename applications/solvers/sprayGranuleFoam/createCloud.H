@@ -75,5 +75,15 @@ const bool momentumReport
     )
 );
 
+// Print the granule's drift, spin and particle speeds every step
+// (granuleMotion.H)
+const bool motionReport
+(
+    sprayGranule::readBoolOrDefault
+    (
+        runTime.controlDict(), "motionReport", false
+    )
+);
+
 // Stop a run before it turns into garbage (stability/stabilityChecks.H)
 const stabilityChecks stability(runTime, cloudPtr.get());

@@ -45,3 +45,9 @@ if (cloudPtr.valid() && momentumReport)
     Info<< "Angular momentum: fluid " << Lfluid << " particles " << Lcloud
         << " total " << Lfluid + Lcloud << " scale " << Lscale << endl;
 }
+
+// The granule's drift, spin and particle speeds (validation/couplingArtefacts)
+if (cloudPtr.valid() && motionReport)
+{
+    granuleMotion(cloudPtr()).write(Info);
+}

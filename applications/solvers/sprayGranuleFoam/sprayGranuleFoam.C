@@ -25,6 +25,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "profiling.H"
 #include "CMULES.H"
 #include "EulerDdtScheme.H"
 #include "localEulerDdtScheme.H"
@@ -39,6 +40,7 @@ Description
 #include "interfaceCurvature.H"
 #include "cloudCoupling.H"
 #include "stabilityChecks.H"
+#include "granuleMotion.H"
 #include "checkInjectionPositions.H"
 #include "checkedRead.H"
 #include <chrono>
@@ -94,29 +96,47 @@ int main(int argc, char *argv[])
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        #include "evolveCloud.H"
-        #include "evaporationCorrect.H"
+        // Each part's time in <time>/uniform/profiling (controlDict
+        // 'profiling { active true; }'): the tutorial README's profile
+        {
+            addProfiling(cloud, "sprayGranuleFoam::cloud");
+            #include "evolveCloud.H"
+        }
+        {
+            addProfiling(evaporation, "sprayGranuleFoam::evaporation");
+            #include "evaporationCorrect.H"
+        }
 
         while (pimple.loop())
         {
-            #include "alphaControls.H"
-            #include "alphaEqnSubCycle.H"
+            {
+                addProfiling(alpha, "sprayGranuleFoam::alpha");
+                #include "alphaControls.H"
+                #include "alphaEqnSubCycle.H"
 
-            mixture.correct();
-            mu = mixture.mu();
+                mixture.correct();
+                mu = mixture.mu();
+            }
 
             if (pimple.frozenFlow())
             {
                 continue;
             }
 
-            #include "surfaceTensionForce.H"
-
-            #include "UEqn.H"
-
-            while (pimple.correct())
             {
-                #include "pEqn.H"
+                addProfiling(surfaceTension, "sprayGranuleFoam::surfaceTension");
+                #include "surfaceTensionForce.H"
+            }
+
+            {
+                addProfiling(momentum, "sprayGranuleFoam::UEqn");
+                #include "UEqn.H"
+
+                while (pimple.correct())
+                {
+                    addProfiling(pressure, "sprayGranuleFoam::pEqn");
+                    #include "pEqn.H"
+                }
             }
 
             if (pimple.turbCorr())
@@ -125,19 +145,26 @@ int main(int argc, char *argv[])
             }
         }
 
-        // The particles' share of the carrier's velocity change under the
-        // semi-implicit drag coupling (exact momentum exchange)
-        if (cloudPtr.valid())
         {
-            coupling.correctParticles(cloudPtr(), U);
+            addProfiling(reports, "sprayGranuleFoam::reportsAndChecks");
+
+            // The particles' share of the carrier's velocity change under
+            // the semi-implicit drag coupling (exact momentum exchange)
+            if (cloudPtr.valid())
+            {
+                coupling.correctParticles(cloudPtr(), U);
+            }
+
+            #include "evaporationReport.H"
+            #include "momentumReport.H"
+            stability.check(alpha1, U, cloudPtr.get(), sigmaConst.value());
         }
 
-        #include "evaporationReport.H"
-        #include "momentumReport.H"
-        stability.check(alpha1, U, cloudPtr.get(), sigmaConst.value());
-
-        runTime.write();
-        #include "writeCompleteMark.H"
+        {
+            addProfiling(write, "sprayGranuleFoam::write");
+            runTime.write();
+            #include "writeCompleteMark.H"
+        }
 
         runTime.printExecutionTime(Info);
     }

@@ -248,6 +248,37 @@ TEST(capillaryForce, depthFromAlpha)
 }
 
 
+TEST(capillaryForce, immersedFraction)
+{
+    // The cap of height r + d of a sphere: (r + d)^2 (2r - d)/(4 r^3);
+    // half at d = 0, 5/32 at d = -r/2, 27/32 at d = r/2, bounded by 0 and 1
+    EXPECT_EQ(immersedFraction(r, -r), 0);
+    EXPECT_EQ(immersedFraction(r, -2*r), 0);
+    EXPECT_EQ(immersedFraction(r, r), 1);
+    EXPECT_EQ(immersedFraction(r, 3*r), 1);
+    EXPECT_NEAR(immersedFraction(r, 0), 0.5, 1e-15);
+    EXPECT_NEAR(immersedFraction(r, -0.5*r), 5.0/32.0, 1e-15);
+    EXPECT_NEAR(immersedFraction(r, 0.5*r), 27.0/32.0, 1e-15);
+
+    // Against a numerical integral of the disc areas below the surface
+    const label n = 20000;
+    for (const scalar d : {-0.8*r, -0.3*r, 0.1*r, 0.7*r})
+    {
+        scalar V = 0;
+        for (label k = 0; k < n; ++k)
+        {
+            // height z above the sphere's bottom, the liquid below z = r + d
+            const scalar z = (k + 0.5)*2*r/n;
+            if (z < r + d)
+            {
+                V += pi*(r*r - sqr(z - r))*2*r/n;
+            }
+        }
+        EXPECT_NEAR(immersedFraction(r, d), V/(4.0/3.0*pi*r*r*r), 1e-6);
+    }
+}
+
+
 TEST(capillaryForce, timeScales)
 {
     // m = 4/3 pi r^3 rho with rho = 2000 kg/m^3: 8.378e-12 kg;

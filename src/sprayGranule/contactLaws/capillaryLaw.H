@@ -142,6 +142,24 @@ inline vector capillaryForce
 }
 
 
+//- Volume fraction of the sphere inside the liquid: the cap of height
+//  r + d, (r + d)^2 (2r - d)/(4 r^3); 0 in the gas (d <= -r), 1 immersed
+//  (d >= r)
+inline scalar immersedFraction(const scalar r, const scalar d)
+{
+    if (d <= -r)
+    {
+        return 0;
+    }
+    if (d >= r)
+    {
+        return 1;
+    }
+    const scalar h = r + d;
+    return h*h*(3*r - h)/(4*r*r*r);
+}
+
+
 //- Depth of the centre at rest, r cos(Theta) [m]
 inline scalar capillaryEquilibriumDepth(const scalar r, const scalar theta)
 {

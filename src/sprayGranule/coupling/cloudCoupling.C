@@ -6,10 +6,14 @@
 \*---------------------------------------------------------------------------*/
 
 #include "cloudCoupling.H"
+#include "profiling.H"
 #include "massWeightedSpread.H"
 #include "torqueCouple.H"
 #include "checkedRead.H"
 #include "GranularCollision.H"
+#include "LiquidFrameDragForce.H"
+#include "liquidBody.H"
+#include "transportPropertiesDict.H"
 #include "extrapolatedCalculatedFvPatchFields.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -53,6 +57,7 @@ Foam::cloudCoupling::cloudCoupling
 )
 :
     rho_(rho),
+    rhoL_(0),
     coeffs_
     (
         cloudPtr ? cloudPtr->particleProperties() : dictionary::null
@@ -83,10 +88,91 @@ Foam::cloudCoupling::cloudCoupling
         return;
     }
 
+    if (coeffs_.rigidLiquid)
+    {
+        autoPtr<IOdictionary> tpRead;
+        rhoL_ = sprayGranule::phaseDensity
+        (
+            sprayGranule::phaseDict
+            (
+                U.mesh(), coeffs_.alphaName,
+                cloudPtr->particleProperties().subOrEmptyDict("coupling"),
+                tpRead
+            )
+        );
+    }
+
     Info<< "Cloud coupling (eq. 11): deposition "
-        << (coeffs_.massWeighted ? "massWeighted" : "cell") << ", force in "
+        << (
+               coeffs_.rigidLiquid ? "rigidLiquid"
+             : coeffs_.massWeighted ? "massWeighted" : "cell"
+           )
+        << ", force in "
         << (coeffs_.forceInFaces ? "faces" : "cells") << ", torque "
         << (coeffs_.torque ? "cells" : "none") << endl;
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::cloudCoupling::depositRigid
+(
+    sprayGranuleCloud& cloud,
+    const volVectorField& U
+)
+{
+    const fvMesh& mesh = U.mesh();
+    const scalar dt = mesh.time().deltaTValue();
+    const volScalarField& alpha =
+        mesh.lookupObject<volScalarField>(coeffs_.alphaName);
+
+    // The liquid as the drag in its frame saw it at the start of the step
+    // (the same numbers), else from the fields (alpha and U are those of
+    // the start: the cloud evolves first)
+    liquidBody body;
+    const LiquidFrameDragForce<sprayGranuleCloud::kinematicCloudType>*
+        dragPtr = nullptr;
+    forAll(cloud.forces(), fi)
+    {
+        const auto* ptr = dynamic_cast
+        <
+            const LiquidFrameDragForce<sprayGranuleCloud::kinematicCloudType>*
+        >(&cloud.forces()[fi]);
+        if (ptr)
+        {
+            dragPtr = ptr;
+        }
+    }
+    body = dragPtr ? dragPtr->body() : liquidBody(alpha, rhoL_, U);
+
+    // The reactions' total force and their torque about the centroid, from
+    // each cell's reaction and its moment about the cell's centre (the
+    // engine's <cloud>:UTransMoment)
+    const auto* momentPtr =
+        mesh.findObject<volVectorField::Internal>
+        (
+            cloud.name() + ":UTransMoment"
+        );
+    if (!momentPtr && cloud.solution().coupled())
+    {
+        FatalIOErrorInFunction(cloud.particleProperties())
+            << "Entry 'deposition rigidLiquid' (coupling) in "
+            << cloud.particleProperties().name() << " needs the moments of"
+            << " the coupled impulses, which only the collision model"
+            << " granularCollision records: use it, or another deposition"
+            << exit(FatalIOError);
+    }
+    const vectorField& UTrans = cloud.UTrans().field();
+    const vector F(gSum(UTrans)/dt);
+    vector T(gSum((mesh.C().primitiveField() - body.centroid()) ^ UTrans));
+    if (momentPtr)
+    {
+        T += gSum(momentPtr->field());
+    }
+    T /= dt;
+
+    force_.primitiveFieldRef() = body.forceDensity(alpha, rhoL_, F, T);
+    force_.correctBoundaryConditions();
 }
 
 
@@ -98,6 +184,7 @@ void Foam::cloudCoupling::correct
     volVectorField& U
 )
 {
+    addProfiling(coupling, "sprayGranule::cloudCoupling::correct");
     const fvMesh& mesh = U.mesh();
     const scalar dt = mesh.time().deltaTValue();
 
@@ -107,6 +194,11 @@ void Foam::cloudCoupling::correct
     force_.primitiveFieldRef() = cloud.UTrans().field()/(mesh.V().field()*dt);
     force_.correctBoundaryConditions();
     SU_.ref().source() += cloud.UTrans().field()/dt;
+
+    if (coeffs_.rigidLiquid)
+    {
+        depositRigid(cloud, U);
+    }
 
     // The moment the reactions have about their cells' centres (the
     // engine's <cloud>:UTransMoment), which the cell average and the

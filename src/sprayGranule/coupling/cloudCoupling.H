@@ -32,7 +32,16 @@ Description
     - cell: in the particle's cell, eq. 11 as printed;
     - massWeighted: spread by mass over the cell and its face neighbours,
       total kept (massWeightedSpread.H), so the reaction of a capillary
-      force lands on the liquid, not on a gas-filled cell of density 1.
+      force lands on the liquid, not on a gas-filled cell of density 1;
+    - rigidLiquid: the reactions' total force and their torque about the
+      liquid's centroid as a rigid acceleration of the liquid (liquidBody):
+      momentum and angular momentum are handed over exactly, and no
+      reaction drives a current. For the drying drop, whose liquid does not
+      see the unresolved menisci between the particles: a capillary force
+      pulls a particle by its contact line, and the pull's reaction on the
+      resolved liquid is a force on the drop as a whole, not a jet in the
+      particle's cell. With the engine and liquidFrameDrag the liquid's
+      rigid motion is integrated with the particles (exact and stable).
     The reactions' moment about their cells' centres, which the cell
     average loses, can be restored as a couple per cell (torque cells:
     torqueCouple.H; engine only).
@@ -42,7 +51,8 @@ Usage
     \verbatim
     coupling
     {
-        deposition  massWeighted;   // or cell
+        deposition  massWeighted;   // or cell, rigidLiquid
+        alpha       alpha.water;    // the liquid of rigidLiquid
         forceIn     faces;          // or cells
         torque      none;           // or cells
         drag        conservative;   // or stock (engine's drag share)
@@ -51,7 +61,8 @@ Usage
 
     \table
         Property    | Description                              | Required | Default
-        deposition  | cell or massWeighted                     | no  | massWeighted
+        deposition  | cell, massWeighted or rigidLiquid        | no  | massWeighted
+        alpha       | the liquid's volume fraction (rigidLiquid) | no | alpha.water
         forceIn     | faces (body-force flux) or cells (matrix) | no  | faces
         torque      | none or cells (the lost couple restored)  | no  | none
         drag        | conservative (exact share) or stock (Sp dt) | no | conservative
@@ -88,6 +99,9 @@ class cloudCoupling
         //- The carrier's density (mass-weighted deposition)
         const volScalarField& rho_;
 
+        //- The liquid's density (rigidLiquid) [kg/m^3]
+        scalar rhoL_;
+
         //- The choices (the coupling sub-dictionary; defaults without a
         //  cloud)
         cloudCouplingCoeffs coeffs_;
@@ -98,6 +112,12 @@ class cloudCoupling
 
         //- The momentum matrix source
         tmp<fvVectorMatrix> SU_;
+
+
+    // Private Member Functions
+
+        //- The reactions as a rigid acceleration of the liquid
+        void depositRigid(sprayGranuleCloud& cloud, const volVectorField& U);
 
 
 public:

@@ -17,11 +17,17 @@ Foam::cloudCouplingCoeffs::cloudCouplingCoeffs
 {
     const dictionary dict(cloudProperties.subOrEmptyDict("coupling"));
 
-    massWeighted =
+    const word deposition
+    (
         sprayGranule::readChoiceOrDefault
         (
-            dict, "deposition", {"cell", "massWeighted"}, "massWeighted"
-        ) == "massWeighted";
+            dict, "deposition", {"cell", "massWeighted", "rigidLiquid"},
+            "massWeighted"
+        )
+    );
+    massWeighted = (deposition == "massWeighted");
+    rigidLiquid = (deposition == "rigidLiquid");
+    alphaName = dict.getOrDefault<word>("alpha", "alpha.water");
     forceInFaces =
         sprayGranule::readChoiceOrDefault
         (
@@ -37,6 +43,14 @@ Foam::cloudCouplingCoeffs::cloudCouplingCoeffs
         (
             dict, "drag", {"conservative", "stock"}, "conservative"
         ) == "conservative";
+
+    if (rigidLiquid && torque)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entries 'deposition rigidLiquid' and 'torque cells' in "
+            << dict.name() << ": the rigid deposition keeps the reactions'"
+            << " torque exactly; use 'torque none'" << exit(FatalIOError);
+    }
 }
 
 

@@ -37,6 +37,13 @@ struct cloudCouplingCoeffs
     //  (deposition massWeighted) or keep it in its cell (cell)
     bool massWeighted;
 
+    //- The reactions' total force and torque as a rigid acceleration of
+    //  the liquid (deposition rigidLiquid)
+    bool rigidLiquid;
+
+    //- The liquid volume fraction field of rigidLiquid
+    word alphaName;
+
     //- The particles' impulse in the face fluxes (forceIn faces) or in
     //  the momentum matrix (cells)
     bool forceInFaces;

@@ -6,6 +6,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "GranularCollision.H"
+#include "profiling.H"
 #include "cloudExtremes.H"
 #include "checkedRead.H"
 #include "cloudCouplingCoeffs.H"
@@ -71,6 +72,13 @@ void Foam::GranularCollision<CloudType>::report
         << scalar(n)*s.nSub/(elapsed + VSMALL) << " particle-steps/s"
         << " (processor 0); DEM wall time " << demTime_ << " s, CPU time "
         << demCpuTime_ << " s so far" << endl;
+    if (dem_.bodyActive())
+    {
+        const liquidBody& b = dem_.body();
+        Info<< "    liquid body: mass " << b.mass() << " kg, centroid "
+            << b.centroid() << ", velocity " << b.velocity() << " m/s,"
+            << " angular velocity " << b.omega() << " 1/s" << endl;
+    }
 }
 
 
@@ -179,6 +187,7 @@ Foam::GranularCollision<CloudType>::~GranularCollision()
 template<class CloudType>
 void Foam::GranularCollision<CloudType>::collide()
 {
+    addProfiling(dem, "sprayGranule::granularCollision::collide");
     const auto tStart = std::chrono::steady_clock::now();
     const std::clock_t cStart = std::clock();
 

@@ -103,6 +103,7 @@ namespace Foam
 {
 
 template<class CloudType> class CapillaryForce;
+template<class CloudType> class LiquidFrameDragForce;
 
 /*---------------------------------------------------------------------------*\
                       Class GranularCollision Declaration
@@ -156,6 +157,7 @@ class GranularCollision
             parcelType* p;
             vector remaining;
             vector J;
+            vector K;
             scalar dragShare;
         };
 
@@ -221,6 +223,10 @@ class GranularCollision
             //  its coefficients to the linearised surface
             const CapillaryForce<typename CloudType::kinematicCloudType>*
             findCapillaryForce() const;
+
+            //- The cloud's drag in the liquid's frame (nullptr without one)
+            const LiquidFrameDragForce<typename CloudType::kinematicCloudType>*
+            findFrameDrag() const;
 
             //- Parallel: send the start states of parcels that the tracking
             //  step moved to another processor after them

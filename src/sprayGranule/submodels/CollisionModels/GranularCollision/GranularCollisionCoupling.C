@@ -59,10 +59,12 @@ Foam::GranularCollision<CloudType>::uTransMoment() const
 template<class CloudType>
 bool Foam::GranularCollision<CloudType>::dragShares() const
 {
+    // Not with the liquid as a rigid body: its drag's reaction is exact
+    // without (demIntegrator)
     const CloudType& cloud = this->owner();
     return
         cloud.solution().coupled() && dragConservative_
-     && cloud.solution().semiImplicit("U");
+     && cloud.solution().semiImplicit("U") && !dem_.bodyActive();
 }
 
 
@@ -102,7 +104,7 @@ void Foam::GranularCollision<CloudType>::couple
         const parcelType& p = *parcels[i];
         const label celli = p.cell();
         cloud.UTrans()[celli] -= p.nParticle()*d.J[i];
-        moment[celli] -= (d.x[i] - Cc[celli]) ^ (p.nParticle()*d.J[i]);
+        moment[celli] -= p.nParticle()*(d.K[i] - (Cc[celli] ^ d.J[i]));
     }
 
     if (dragShares())
@@ -158,6 +160,7 @@ void Foam::GranularCollision<CloudType>::transferParcels
         List<DynamicList<label>> sendPatch(nProcs);
         List<DynamicList<vector>> sendRemaining(nProcs);
         List<DynamicList<vector>> sendJ(nProcs);
+        List<DynamicList<vector>> sendK(nProcs);
         List<DynamicList<scalar>> sendF(nProcs);
 
         for (const leavingParcel& lp : leaving)
@@ -170,6 +173,7 @@ void Foam::GranularCollision<CloudType>::transferParcels
             sendPatch[proci].append(procPatchNeighbours[patchi]);
             sendRemaining[proci].append(lp.remaining);
             sendJ[proci].append(lp.J);
+            sendK[proci].append(lp.K);
             sendF[proci].append(lp.dragShare);
             p.prepareForParallelTransfer();
             sendParcels[proci].append(cloud.remove(&p));
@@ -183,7 +187,8 @@ void Foam::GranularCollision<CloudType>::transferParcels
             {
                 UOPstream str(proci, pBufs);
                 str << sendPatch[proci] << sendRemaining[proci]
-                    << sendJ[proci] << sendF[proci] << sendParcels[proci];
+                    << sendJ[proci] << sendK[proci] << sendF[proci]
+                    << sendParcels[proci];
             }
         }
 
@@ -215,6 +220,7 @@ void Foam::GranularCollision<CloudType>::transferParcels
             const labelList patchIndex(str);
             const List<vector> rem(str);
             const List<vector> Jr(str);
+            const List<vector> Kr(str);
             const List<scalar> Fr(str);
             IDLList<parcelType> newParcels
             (
@@ -243,7 +249,10 @@ void Foam::GranularCollision<CloudType>::transferParcels
                 {
                     leaving.append
                     (
-                        leavingParcel{-1, pPtr, f*rem[k], Jr[k], Fr[k]}
+                        leavingParcel
+                        {
+                            -1, pPtr, f*rem[k], Jr[k], Kr[k], Fr[k]
+                        }
                     );
                 }
                 else
@@ -257,8 +266,7 @@ void Foam::GranularCollision<CloudType>::transferParcels
                         const label celli = pPtr->cell();
                         cloud.UTrans()[celli] -= pPtr->nParticle()*Jr[k];
                         moment[celli] -=
-                            (pPtr->position() - Cc[celli])
-                          ^ (pPtr->nParticle()*Jr[k]);
+                            pPtr->nParticle()*(Kr[k] - (Cc[celli] ^ Jr[k]));
                     }
                     if (shares)
                     {

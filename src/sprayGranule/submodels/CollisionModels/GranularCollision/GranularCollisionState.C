@@ -20,6 +20,8 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "CapillaryForce.H"
+#include "profiling.H"
+#include "LiquidFrameDragForce.H"
 #include "parcelAlpha.H"
 #include "PstreamBuffers.H"
 #include "processorPolyPatch.H"
@@ -43,6 +45,30 @@ Foam::GranularCollision<CloudType>::findCapillaryForce() const
         if (capPtr)
         {
             return capPtr;
+        }
+    }
+    return nullptr;
+}
+
+
+template<class CloudType>
+const Foam::LiquidFrameDragForce<typename CloudType::kinematicCloudType>*
+Foam::GranularCollision<CloudType>::findFrameDrag() const
+{
+    const auto& forces = this->owner().forces();
+    forAll(forces, fi)
+    {
+        const auto* dragPtr =
+            dynamic_cast
+            <
+                const LiquidFrameDragForce
+                <
+                    typename CloudType::kinematicCloudType
+                >*
+            >(&forces[fi]);
+        if (dragPtr)
+        {
+            return dragPtr;
         }
     }
     return nullptr;
@@ -146,6 +172,7 @@ Foam::GranularCollision<CloudType>::gather(CloudType& cloud)
     demParticles& d = dem_.particles();
     d.setOwn(n);
     d.J = Zero;
+    d.K = Zero;
     dem_.walls().resetHistories(n);
 
     linearisedSurface& surface = dem_.surface();
@@ -157,6 +184,13 @@ Foam::GranularCollision<CloudType>::gather(CloudType& cloud)
         capPtr && capPtr->coupled()
     );
     surface.setSize(n);
+
+    // The drag in the liquid's frame, coupled: the liquid is a rigid body
+    // integrated with the particles (demIntegrator), so its reference
+    // velocity leaves the particles' frozen fluid force
+    const auto* dragPtr = findFrameDrag();
+    const bool body = dragPtr && cloud.solution().coupled();
+    dem_.setLiquidBody(body ? dragPtr->body() : liquidBody());
 
     List<parcelType*> parcels(n);
     index_.clear();
@@ -184,6 +218,13 @@ Foam::GranularCollision<CloudType>::gather(CloudType& cloud)
             d.Ffluid[i] = s.Fexp;
             d.FcExp[i] = s.FcExp;
             d.spInvM[i] = s.Sp/m;
+
+            if (dem_.bodyActive())
+            {
+                const vector FRef(s.Sp*dem_.body().velocity(s.x));
+                d.Ffluid[i] -= FRef;
+                d.FcExp[i] -= FRef;
+            }
 
             d.F[i] = d.Ffluid[i] + s.f;
             d.T[i] = s.torque;
@@ -269,7 +310,7 @@ Foam::GranularCollision<CloudType>::writeBack
                     (
                         leavingParcel
                         {
-                            i, &p, f*delta, d.J[i],
+                            i, &p, f*delta, d.J[i], d.K[i],
                             1 - exp(-d.spInvM[i]*deltaT)
                         }
                     );
@@ -309,6 +350,7 @@ Foam::GranularCollision<CloudType>::writeBack
 template<class CloudType>
 Foam::label Foam::GranularCollision<CloudType>::nSubCycles() const
 {
+    addProfiling(start, "sprayGranule::granularCollision::startStates");
     CloudType& cloud = const_cast<CloudType&>(this->owner());
 
     start_.clear();

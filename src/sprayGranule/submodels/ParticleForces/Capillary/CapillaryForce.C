@@ -6,8 +6,10 @@
 \*---------------------------------------------------------------------------*/
 
 #include "CapillaryForce.H"
+#include "profiling.H"
 #include "capillaryLaw.H"
 #include "surfaceDistance.H"
+#include "transportPropertiesDict.H"
 #include "checkedRead.H"
 #include "fvcGrad.H"
 #include "IOdictionary.H"
@@ -108,31 +110,10 @@ Foam::scalar Foam::CapillaryForce<CloudType>::readSigma() const
         return sprayGranule::readPositive(coeffs, "sigma");
     }
 
-    // The VoF's own surface tension: the mixture is the registered
-    // IOdictionary "transportProperties"; read the file if nothing is
-    // registered (kinematic-only solvers)
-    const fvMesh& mesh = this->mesh();
-    const IOdictionary* tpPtr =
-        mesh.template findObject<IOdictionary>("transportProperties");
-
+    // The VoF's own surface tension
     autoPtr<IOdictionary> tpRead;
-    if (!tpPtr)
-    {
-        IOobject io
-        (
-            "transportProperties",
-            mesh.time().constant(),
-            mesh,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        );
-        if (io.typeHeaderOk<IOdictionary>(true))
-        {
-            tpRead.reset(new IOdictionary(io));
-            tpPtr = tpRead.get();
-        }
-    }
+    const IOdictionary* tpPtr =
+        sprayGranule::transportPropertiesDict(this->mesh(), tpRead);
 
     if (!tpPtr || !tpPtr->found("sigma"))
     {
@@ -288,6 +269,7 @@ Foam::CapillaryForce<CloudType>::CapillaryForce(const CapillaryForce& cf)
 template<class CloudType>
 void Foam::CapillaryForce<CloudType>::cacheFields(const bool store)
 {
+    addProfiling(capillary, "sprayGranule::capillaryForce::cacheFields");
     const fvMesh& mesh = this->mesh();
     const word gName(gradAlphaName());
 

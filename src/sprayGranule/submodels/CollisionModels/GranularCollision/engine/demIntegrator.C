@@ -54,6 +54,7 @@ Foam::demIntegrator::demIntegrator
         )
     ),
     vnMax_(0),
+    bodyActive_(false),
     walls_(mesh, dict)
 {
     if (maxSubSteps_ < minSubSteps_)
@@ -80,6 +81,7 @@ Foam::demIntegrator::demIntegrator
     maxSubSteps_(d.maxSubSteps_),
     rayleighFraction_(d.rayleighFraction_),
     vnMax_(d.vnMax_),
+    bodyActive_(false),
     walls_(d.walls_)
 {}
 
@@ -259,6 +261,91 @@ Foam::label Foam::demIntegrator::evaluateForces
 }
 
 
+void Foam::demIntegrator::bodyHalfKick
+(
+    const scalar h,
+    const scalar capCoupled,
+    const bool parallel
+)
+{
+    // Implicit in the particles' velocities v' and the body's motion
+    // q' = (U', Omega'): for particle i with drag coefficient Sp_i,
+    //     v_i' = a_i + b_i u_i(q'),  u_i = U' + Omega' x r_i,  r_i = x_i - X,
+    // a_i the velocity the other forces give, b_i = (h/2) Sp_i/m_i/(1 + ..);
+    // the body takes minus every coupled impulse of the particles,
+    //     M (U' - U) = -sum dJ_i,  I (Omega' - Omega) = -sum r_i x dJ_i,
+    // dJ_i = (h/2)(Sp_i (u_i - v_i') + explicit coupled forces), a
+    // symmetric positive definite 6x6 system, solved by its Schur
+    // complement in the rotation
+    demParticles& p = particles_;
+    const label n = p.nOwn;
+    const scalar hh = 0.5*h;
+    const point& X = body_.centroid();
+    kickA_.setSize(n);
+    kickB_.setSize(n);
+
+    scalar s = 0;
+    vector cr(Zero);
+    symmTensor S(Zero);
+    vector Psum(Zero);
+    vector Tsum(Zero);
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar si = hh*p.spInvM[i];
+        const scalar Sp = p.spInvM[i]/p.invM[i];
+        kickA_[i] = (p.v[i] + (hh*p.invM[i])*p.F[i])/(1 + si);
+        kickB_[i] = si/(1 + si);
+        const scalar ci = hh*Sp*(1 - kickB_[i]);
+        const vector ri(p.x[i] - X);
+        s += ci;
+        cr += ci*ri;
+        S += ci*(magSqr(ri)*symmTensor::I - sqr(ri));
+        const vector Pi
+        (
+            hh*Sp*kickA_[i]
+          - hh*(p.FcExp[i] + capCoupled*surface_.change(i))
+        );
+        Psum += Pi;
+        Tsum += ri ^ Pi;
+    }
+    if (parallel)
+    {
+        reduce(s, sumOp<scalar>());
+        reduce(cr, sumOp<vector>());
+        reduce(S, sumOp<symmTensor>());
+        reduce(Psum, sumOp<vector>());
+        reduce(Tsum, sumOp<vector>());
+    }
+
+    const scalar Ms = body_.mass() + s;
+    const vector b1(body_.mass()*body_.velocity() + Psum);
+    const vector b2((body_.inertia() & body_.omega()) + Tsum);
+    const symmTensor T3
+    (
+        body_.inertia() + S + (sqr(cr) - magSqr(cr)*symmTensor::I)/Ms
+    );
+    const vector Omega(inv(T3) & (b2 - (cr ^ b1)/Ms));
+    const vector U((b1 + (cr ^ Omega))/Ms);
+    body_.setMotion(U, Omega);
+
+    for (label i = 0; i < n; ++i)
+    {
+        const vector ui(U + (Omega ^ (p.x[i] - X)));
+        p.v[i] = kickA_[i] + kickB_[i]*ui;
+        const vector dJ
+        (
+            hh
+           *(
+                p.FcExp[i] + (p.spInvM[i]/p.invM[i])*(ui - p.v[i])
+              + capCoupled*surface_.change(i)
+            )
+        );
+        p.J[i] += dJ;
+        p.K[i] += p.x[i] ^ dJ;
+    }
+}
+
+
 Foam::scalar Foam::demIntegrator::approachSpeed() const
 {
     const demParticles& p = particles_;
@@ -421,26 +508,37 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
         // Half-steps with the drag -Sp v implicit (exactly the explicit
         // Verlet step when Sp = 0)
         bool rebuild = false;
+        if (bodyActive_)
+        {
+            bodyHalfKick(h, capCoupled, parallel);
+        }
         for (label i = 0; i < n; ++i)
         {
-            p.v[i] =
-                (p.v[i] + (0.5*h*p.invM[i])*p.F[i])
-               /(1 + 0.5*h*p.spInvM[i]);
+            if (!bodyActive_)
+            {
+                p.v[i] =
+                    (p.v[i] + (0.5*h*p.invM[i])*p.F[i])
+                   /(1 + 0.5*h*p.spInvM[i]);
+            }
             p.w[i] += (0.5*h*p.invI[i])*p.T[i];
-            p.x[i] += h*p.v[i];
 
-            if (coupled)
+            if (coupled && !bodyActive_)
             {
                 // The coupled impulse exactly as this half-kick applied it:
                 // the explicit part, the drag implicit at the velocity
-                // after the kick, the capillary change at the old position
-                p.J[i] +=
+                // after the kick, the capillary change, at the old position
+                const vector dJ
+                (
                     (0.5*h)
                    *(
                         p.FcExp[i] - (p.spInvM[i]/p.invM[i])*p.v[i]
                       + capCoupled*surface_.change(i)
-                    );
+                    )
+                );
+                p.J[i] += dJ;
+                p.K[i] += p.x[i] ^ dJ;
             }
+            p.x[i] += h*p.v[i];
             if (surface_.active())
             {
                 surface_.update(i, p.x[i], p.r[i]);
@@ -468,22 +566,33 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
         // The stored energy at the end of the step for the next choice
         nContacts = evaluateForces(h, last && !adaptive, adaptive);
 
+        if (bodyActive_)
+        {
+            bodyHalfKick(h, capCoupled, parallel);
+        }
         for (label i = 0; i < n; ++i)
         {
-            p.v[i] =
-                (p.v[i] + (0.5*h*p.invM[i])*p.F[i])
-               /(1 + 0.5*h*p.spInvM[i]);
+            if (!bodyActive_)
+            {
+                p.v[i] =
+                    (p.v[i] + (0.5*h*p.invM[i])*p.F[i])
+                   /(1 + 0.5*h*p.spInvM[i]);
+            }
             p.w[i] += (0.5*h*p.invI[i])*p.T[i];
 
-            if (coupled)
+            if (coupled && !bodyActive_)
             {
                 // The second half-kick's coupled impulse (new position)
-                p.J[i] +=
+                const vector dJ
+                (
                     (0.5*h)
                    *(
                         p.FcExp[i] - (p.spInvM[i]/p.invM[i])*p.v[i]
                       + capCoupled*surface_.change(i)
-                    );
+                    )
+                );
+                p.J[i] += dJ;
+                p.K[i] += p.x[i] ^ dJ;
             }
         }
     }

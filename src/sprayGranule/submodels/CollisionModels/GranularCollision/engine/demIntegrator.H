@@ -55,6 +55,7 @@ SourceFiles
 #include "particleHalo.H"
 #include "wallPlanes.H"
 #include "linearisedSurface.H"
+#include "liquidBody.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -113,6 +114,17 @@ private:
         //  touching pairs at the last evaluation [m/s]
         scalar vnMax_;
 
+        //- The liquid as a rigid body that the drag in the liquid's frame
+        //  (liquidFrameDrag) couples to every particle, integrated
+        //  implicitly with them (active: bodyActive_)
+        liquidBody body_;
+        bool bodyActive_;
+
+        //- Each particle's velocity after a half-kick without the drag's
+        //  reference, and the reference's share in it (body half-kicks)
+        DynamicList<vector> kickA_;
+        DynamicList<scalar> kickB_;
+
         //- The system
         demParticles particles_;
         verletList list_;
@@ -149,6 +161,18 @@ private:
             const scalar dt,
             const bool note,
             const bool adaptive
+        );
+
+        //- The half-kick of every own particle's velocity by h/2 with the
+        //  liquid body's motion implicit: the particles' drag towards the
+        //  body's rigid motion and the body's reaction to every coupled
+        //  impulse solved together (a 6x6 system, reduced over all
+        //  processors); adds the coupled impulses to J
+        void bodyHalfKick
+        (
+            const scalar h,
+            const scalar capCoupled,
+            const bool parallel
         );
 
         //- Largest approach speed of the list's pairs (the adaptive first
@@ -228,6 +252,26 @@ public:
             label maxSubSteps() const
             {
                 return maxSubSteps_;
+            }
+
+            //- Couple the particles' drag to the liquid as a rigid body for
+            //  this fluid step (their Ffluid and FcExp without the drag's
+            //  reference); an invalid body switches it off
+            void setLiquidBody(const liquidBody& body)
+            {
+                body_ = body;
+                bodyActive_ = body.valid();
+            }
+
+            //- The liquid body after the sub-steps
+            const liquidBody& body() const
+            {
+                return body_;
+            }
+
+            bool bodyActive() const
+            {
+                return bodyActive_;
             }
 
             //- Set the skin from the largest diameter if not given

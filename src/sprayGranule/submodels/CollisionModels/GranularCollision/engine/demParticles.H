@@ -78,8 +78,11 @@ struct demParticles
         //- The coupled explicit part (for the carrier's UTrans) [N]
         DynamicList<vector> FcExp;
 
-        //- The coupled impulse received over the fluid step [kg m/s]
+        //- The coupled impulse received over the fluid step [kg m/s] and
+        //  its moment about the origin, sum x dJ over the half-kicks
+        //  [kg m^2/s]
         DynamicList<vector> J;
+        DynamicList<vector> K;
 
 
     // Member Functions
@@ -127,6 +130,7 @@ struct demParticles
             spInvM.setSize(n);
             FcExp.setSize(n);
             J.setSize(n);
+            K.setSize(n);
         }
 
         //- Drop the halo particles

@@ -1,0 +1,206 @@
+/*---------------------------------------------------------------------------*\
+  sprayGranuleFoam: drying of a single droplet of ceramic suspension
+  Copyright (C) 2026 sprayGranuleFoam developers
+  License: GNU General Public License v3 or later (see LICENSE)
+
+Class
+    Foam::LiquidFrameDragForce
+
+Group
+    grpLagrangianIntermediateForceSubModels
+
+Description
+    Stokes drag (eq. 12 of Breinlinger et al. 2015) relative to the liquid's
+    rigid-body motion, on the particle's immersed volume fraction:
+        \f[
+            \vec{F} = 6 \pi \mu_d r f (\vec{U}_l + \vec{\Omega}_l \times
+            (\vec{x} - \vec{X}_l) - \vec{v})
+        \f]
+    with U_l, Omega_l the translation and rotation that carry the liquid's
+    momentum and angular momentum about its centroid X_l (liquidBody), f the
+    fraction of the sphere's volume below the liquid surface, from the
+    capillary force's depth (contactLaws::immersedFraction; without a
+    capillary force the particle's alpha), and mu_d the drag viscosity.
+
+    Why not the relative velocity to the local fluid (stokesDrag): in a
+    drying drop the liquid has no physical flow but its drift and spin
+    (paper, section 2.3); the VoF's spurious currents (13 mm/s on a static
+    drop at 10 sigma0, 0.6 m/s among the particles) would drive every
+    particle, whose response time in the liquid is a fraction of a
+    microsecond. In the drop's frame the drag damps the particles' own
+    motion (the capillary snap, the rattling in the packing) and keeps the
+    granule with its liquid, and nothing else.
+
+    With the engine granularCollision and a coupled cloud the liquid's
+    rigid motion is integrated implicitly with the particles in every
+    sub-step (the liquid's momentum and angular momentum receive every
+    coupled impulse), so the exchange is exact and stable for any ratio of
+    particle to liquid mass (late in the drying the particles outweigh the
+    liquid). Its reaction belongs on the liquid as a whole: cloudCoupling's
+    'deposition rigidLiquid'. The stock path takes the liquid's motion at
+    the start of the fluid step.
+
+    Not together with stokesDrag (FatalError).
+
+Usage
+    \verbatim
+    particleForces
+    {
+        liquidFrameDrag
+        {
+            alpha   alpha.water;    // optional
+            mu      6.5e-3;         // drag viscosity [Pa s], optional
+        }
+    }
+    \endverbatim
+
+    \table
+        Property    | Description                              | Required | Default
+        alpha       | liquid volume fraction field             | no  | alpha.water
+        mu          | drag viscosity mu_d [Pa s], > 0          | no  | the liquid's rho nu (transportProperties)
+    \endtable
+
+SourceFiles
+    LiquidFrameDragForce.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef LiquidFrameDragForce_H
+#define LiquidFrameDragForce_H
+
+#include "ParticleForce.H"
+#include "liquidBody.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+template<class CloudType> class CapillaryForce;
+
+/*---------------------------------------------------------------------------*\
+                     Class LiquidFrameDragForce Declaration
+\*---------------------------------------------------------------------------*/
+
+template<class CloudType>
+class LiquidFrameDragForce
+:
+    public ParticleForce<CloudType>
+{
+    // Private data
+
+        //- Name of the liquid volume fraction field
+        const word alphaName_;
+
+        //- Density of the liquid [kg/m^3]
+        scalar rhoL_;
+
+        //- Drag viscosity [Pa s]
+        scalar mu_;
+
+        //- The liquid as a rigid body at the start of the fluid step
+        liquidBody body_;
+
+        //- The cloud's capillary force, for the depth (nullptr: alpha)
+        mutable const CapillaryForce<CloudType>* capPtr_;
+
+        //- The other forces have been looked at
+        mutable bool checked_;
+
+
+    // Private Member Functions
+
+        //- Find the capillary force; refuse a second drag
+        void checkForces() const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("liquidFrameDrag");
+
+
+    // Constructors
+
+        //- Construct from mesh
+        LiquidFrameDragForce
+        (
+            CloudType& owner,
+            const fvMesh& mesh,
+            const dictionary& dict
+        );
+
+        //- Construct copy
+        LiquidFrameDragForce(const LiquidFrameDragForce& df);
+
+        //- Construct and return a clone
+        virtual autoPtr<ParticleForce<CloudType>> clone() const
+        {
+            return autoPtr<ParticleForce<CloudType>>
+            (
+                new LiquidFrameDragForce<CloudType>(*this)
+            );
+        }
+
+
+    //- Destructor
+    virtual ~LiquidFrameDragForce() = default;
+
+
+    // Member Functions
+
+        // Access
+
+            //- The liquid at the start of the fluid step
+            const liquidBody& body() const
+            {
+                return body_;
+            }
+
+            //- The liquid's density [kg/m^3]
+            scalar rhoL() const
+            {
+                return rhoL_;
+            }
+
+            //- The particle's immersed volume fraction
+            scalar immersedFraction
+            (
+                const typename CloudType::parcelType& p
+            ) const;
+
+
+        // Evaluation
+
+            //- The liquid's rigid motion for this fluid step
+            virtual void cacheFields(const bool store);
+
+            //- Drag as the implicit coupled coefficient 6 pi mu_d r f
+            //  [kg/s] towards the liquid's rigid motion at the particle
+            virtual forceSuSp calcCoupled
+            (
+                const typename CloudType::parcelType& p,
+                const typename CloudType::parcelType::trackingData& td,
+                const scalar dt,
+                const scalar mass,
+                const scalar Re,
+                const scalar muc
+            ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "LiquidFrameDragForce.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
