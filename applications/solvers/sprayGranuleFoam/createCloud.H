@@ -34,17 +34,25 @@ IOobject cloudPropertiesIO
 
 if (cloudPropertiesIO.typeHeaderOk<IOdictionary>(true))
 {
+    const IOdictionary cloudProperties(cloudPropertiesIO);
+
     // Malformed positions files of manualInjection fail here, naming the
     // file: v1912's own error for a centre outside the mesh names neither
     // file nor particle, and an empty file would give a granule of nothing
-    sprayGranule::checkInjectionPositions
-    (
-        IOdictionary(cloudPropertiesIO),
-        alpha1
-    );
+    sprayGranule::checkInjectionPositions(cloudProperties, alpha1);
 
-    Info<< "Constructing DEM cloud " << cloudName << endl;
-    cloudPtr.reset(new sprayGranuleCloud(cloudName, rho, U, mu, g));
+    // An inactive cloud is left out: v1912 would still build its injection
+    // models, and manualInjection would demand its positions file
+    if (sprayGranule::cloudActive(cloudProperties))
+    {
+        Info<< "Constructing DEM cloud " << cloudName << endl;
+        cloudPtr.reset(new sprayGranuleCloud(cloudName, rho, U, mu, g));
+    }
+    else
+    {
+        Info<< "DEM cloud " << cloudName << " inactive (solution.active in "
+            << cloudProperties.name() << "): running without it" << endl;
+    }
 }
 else if (runTime.controlDict().found("cloudName"))
 {

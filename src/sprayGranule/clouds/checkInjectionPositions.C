@@ -12,6 +12,7 @@
 #include "Random.H"
 #include "SortableList.H"
 #include "checkedRead.H"
+#include "syncTools.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -53,10 +54,51 @@ Ostream& writeSome(Ostream& os, const labelUList& idx, const label nShow = 5)
     return os;
 }
 
+
+//- Per cell, the largest alpha of the cell and its face neighbours, those
+//  across coupled patches included: mesh.cellCells() holds the internal
+//  faces' neighbours only, so a drop edge on a processor patch looked dry
+//  on one side and particles the serial run accepts were refused
+scalarField nearestLiquid(const volScalarField& alpha)
+{
+    const fvMesh& mesh = alpha.mesh();
+    scalarField aNear(alpha.primitiveField());
+
+    const labelUList& own = mesh.faceOwner();
+    const labelUList& nei = mesh.faceNeighbour();
+    forAll(nei, facei)
+    {
+        const scalar a = max(alpha[own[facei]], alpha[nei[facei]]);
+        aNear[own[facei]] = max(aNear[own[facei]], a);
+        aNear[nei[facei]] = max(aNear[nei[facei]], a);
+    }
+
+    // The cell across each boundary face (processor and cyclic patches;
+    // the face's own cell elsewhere)
+    scalarField aAcross;
+    syncTools::swapBoundaryCellList(mesh, alpha.primitiveField(), aAcross);
+    const label nInternal = mesh.nInternalFaces();
+    forAll(aAcross, bFacei)
+    {
+        const label celli = own[nInternal + bFacei];
+        aNear[celli] = max(aNear[celli], aAcross[bFacei]);
+    }
+
+    return aNear;
+}
+
 } // End anonymous namespace
 
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+bool Foam::sprayGranule::cloudActive(const dictionary& cloudProperties)
+{
+    const dictionary* solutionPtr =
+        cloudProperties.findDict("solution", keyType::LITERAL);
+    return !solutionPtr || readBoolOrDefault(*solutionPtr, "active", true);
+}
+
 
 void Foam::sprayGranule::checkInjectionPositions
 (
@@ -67,6 +109,12 @@ void Foam::sprayGranule::checkInjectionPositions
 {
     const fvMesh& mesh = alpha.mesh();
     const Time& runTime = mesh.time();
+
+    // A case that leaves the particles out must not need their file
+    if (!cloudActive(cloudProperties))
+    {
+        return;
+    }
 
     const dictionary* subModelsPtr =
         cloudProperties.findDict("subModels", keyType::LITERAL);
@@ -81,6 +129,7 @@ void Foam::sprayGranule::checkInjectionPositions
 
     // Liquid anywhere? Dry fields (DEM-only cases) skip the drop check
     const bool wet = gMax(alpha.primitiveField()) > outsideAlpha;
+    const scalarField aNearCell(nearestLiquid(alpha));
 
     DynamicList<injectorFile> files;
 
@@ -162,12 +211,7 @@ void Foam::sprayGranule::checkInjectionPositions
             const label celli = mesh.findCell(x[i]);
             if (celli >= 0)
             {
-                scalar a = alpha[celli];
-                for (const label nbr : mesh.cellCells()[celli])
-                {
-                    a = max(a, alpha[nbr]);
-                }
-                aNear[i] = max(a, scalar(0));
+                aNear[i] = max(aNearCell[celli], scalar(0));
             }
         }
         Pstream::listCombineGather(aNear, maxEqOp<scalar>());

@@ -19,7 +19,9 @@ Description
       ("Cannot find parcel injection cell") names neither file nor index;
     - a centre outside the drop: when the field holds liquid anywhere
       (alpha > outsideAlpha), neither the particle's cell nor any face
-      neighbour holds alpha > outsideAlpha, i.e. the centre is about a
+      neighbour (across processor and cyclic patches too, so that a
+      decomposed case accepts what the serial one does) holds
+      alpha > outsideAlpha, i.e. the centre is about a
       cell or more away from any liquid (a particle resting at the surface,
       centre within r of it, passes). A dry field (DEM-only cases) is not
       checked, nor a model with 'requireInLiquid false' (optional, default
@@ -36,9 +38,11 @@ Description
       apart (a duplicated line: overlap 100 %).
 
     The drop and overlap checks apply when the run starts at t <= 0, where
-    manualInjection injects; a restart checks only the mesh bounds.
+    manualInjection injects; a restart checks only the mesh bounds. An
+    inactive cloud (solution { active false; }) is not checked: it injects
+    nothing and needs no positions file.
     Collective: every processor must call it (each reads the whole file,
-    like manualInjection).
+    like manualInjection); every verdict is reduced over the processors.
 
 SourceFiles
     checkInjectionPositions.C
@@ -64,8 +68,16 @@ static const scalar maxInitialOverlap = 0.05;
 //- Liquid fraction below which a cell counts as gas for the drop check
 static const scalar outsideAlpha = 1e-3;
 
+//- Whether the cloud's properties (the whole <cloudName>Properties) make it
+//  active: solution.active, true where it is missing (the cloud then names
+//  the missing keyword itself). v1912 builds the injection models of an
+//  inactive cloud too, and manualInjection reads its positions file: the
+//  solver leaves an inactive cloud out instead
+bool cloudActive(const dictionary& cloudProperties);
+
 //- Check every manualInjection model of the cloud's properties dictionary
-//  (the whole <cloudName>Properties) against the mesh of alpha and alpha
+//  (the whole <cloudName>Properties) against the mesh of alpha and alpha;
+//  nothing for an inactive cloud
 void checkInjectionPositions
 (
     const dictionary& cloudProperties,

@@ -286,7 +286,7 @@ def rolling(work, v0=0.01, mu=0.3, kappa=1e3, steps=50):
                 tMeet=tMeet, runtime=runtime, series=series, mu=mu, g=gEff)
 
 
-def agglomerate(work, np_, steps=50, endTime=3e-5):
+def agglomerate(work, np_, steps=50, endTime=3e-5, writeInterval=10):
     """A cohesive, frictional, compressed cluster of 360 particles of 10 um
     (lattice spacing 0.98 d, positions perturbed by up to 2% of d) across
     the processor boundary at x = 100 um; the left half of the box is
@@ -314,7 +314,7 @@ def agglomerate(work, np_, steps=50, endTime=3e-5):
         case, [(lattice[0], (0, 0, 0), d)], endTime, 1e-6, np_=np_,
         STEPS=steps,
         cluster=lattice, GAMMA=1.0, KAPPA=1e3, MU=0.5, OMEGAWET=2e4,
-        OMEGADRY=1.5e5, ALPHA=alpha, WRITEINTERVAL=10)
+        OMEGADRY=1.5e5, ALPHA=alpha, WRITEINTERVAL=writeInterval)
     roots = ([case] if np_ == 1 else
              [os.path.join(case, 'processor%d' % p) for p in range(np_)])
     first, last = {}, {}
@@ -635,7 +635,26 @@ def verification(a, work, rep, out, engine):
         rep.check(pre + 'wet/dry: overlap at alpha = %g (omega_eff = %g)'
                   % (al, r['omega']), r['h'], r['heq'], 0.01, 'm', r['runtime'])
 
-    # 6. Parallel: the agglomerate on 1 and on 2 processors
+    # 6. Parallel: the agglomerate on 1 and on 2 processors. Quick: its
+    # start on 2 ranks only (two DEM steps of 1e-6 s): the liquid's edge
+    # lies on the processor patch, where the positions check once took the
+    # gas half for outside the drop and refused 180 of 360 particles
+    if a.quick and not engine:
+        try:
+            ser, nSer, tSer, n0, _ = agglomerate(work, 1, 50, 2e-6, 1)
+            par, nPar, tPar, _, _ = agglomerate(work, 2, 50, 2e-6, 1)
+            dev = max(sep(ser[m], par[m]) for m in ser if m in par) / 1e-5
+            N0 = len(n0)
+            ok = nSer == N0 and nPar == N0 and len(par) == N0 and dev < 1e-6
+            text = ('%d/%d particles serial, %d/%d on 2 processors after 2 '
+                    'steps, largest position difference %.3g d (tolerance '
+                    '1e-6 d; liquid edge on the processor patch)'
+                    % (nSer, N0, nPar, N0, dev))
+        except RuntimeError as e:
+            ok, text = False, str(e)
+        print('%s parallel agglomerate start: %s'
+              % ('PASS' if ok else 'FAIL', text))
+        rep.failed += 0 if ok else 1
     if not a.quick:
         ser, nSer, tSer, n0, _ = agglomerate(work, 1)
         par, nPar, tPar, _, _ = agglomerate(work, 2)
