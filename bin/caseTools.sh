@@ -24,20 +24,36 @@ sgMeshDrop() {
         && setAlphaField > log.setAlphaField 2>&1)
 }
 
-# sgCheck NAME VALUE OP LIMIT [UNIT]: prints one PASS/FAIL line; OP is < or >
-# Returns 1 on FAIL (a NaN fails).
+# Verdict lines and result rows: bin/sgResults.py, the same code as the
+# Python scripts use. Each prints its line; with SG_RESULTS set (a
+# results.csv) it also appends its row (runtime_s: SG_RUNTIME). Options
+# come before the arguments.
+
+# sgCheck [-target T] [-unit U] [-runtime R] NAME VALUE OP LIMIT [WHAT]:
+# PASS/FAIL line 'NAME: VALUE WHAT (OP LIMIT)'; OP is <, <=, >, >= or ==; a
+# NaN fails. Row target: OP LIMIT ('<0.021'). Returns 1 on FAIL.
 sgCheck() {
-    local ok
-    ok=$(python3 -c "
-import math,sys
-v=float('$2'); l=float('$4')
-print(1 if (not math.isnan(v)) and ((v<l) if '$3'=='<' else (v>l)) else 0)" 2>/dev/null)
-    if [ "$ok" = 1 ]; then
-        echo "PASS $1: $2 $5 ($3 $4)"
-    else
-        echo "FAIL $1: $2 $5 (required $3 $4)"
-        return 1
-    fi
+    python3 "$SPRAYGRANULE_DIR/bin/sgResults.py" check "$@"
+}
+
+# sgVerdict [-value V] [-target T] [-unit U] [-runtime R] NAME OK TEXT: a
+# PASS (OK 1) or FAIL (OK 0) line 'NAME: TEXT' for a check that is not one
+# number against a limit; row value 1/0, target >0.5, unit pass unless
+# given. Returns 1 on FAIL.
+sgVerdict() {
+    python3 "$SPRAYGRANULE_DIR/bin/sgResults.py" verdict "$@"
+}
+
+# sgInfo [-unit U] [-runtime R] NAME VALUE TEXT [REASON]: an INFO line
+# 'NAME: TEXT (REASON)' (a figure without a target: say why) and its row
+sgInfo() {
+    python3 "$SPRAYGRANULE_DIR/bin/sgResults.py" info "$@"
+}
+
+# sgRow [-unit U] NAME VALUE [TARGET [UNIT [RUNTIME]]]: a row without a line
+# (a figure reported next to the checks)
+sgRow() {
+    python3 "$SPRAYGRANULE_DIR/bin/sgResults.py" row "$@"
 }
 
 # sgExpectFatal NAME LOG PATTERN...: the run must end with a FOAM FATAL (IO)
@@ -45,16 +61,16 @@ print(1 if (not math.isnan(v)) and ((v<l) if '$3'=='<' else (v>l)) else 0)" 2>/d
 sgExpectFatal() {
     local name="$1" log="$2"; shift 2
     if ! grep -q "FOAM FATAL" "$log"; then
-        echo "FAIL $name: no FOAM FATAL ERROR (see $log)"; return 1
+        sgVerdict "$name" 0 "no FOAM FATAL ERROR (see $log)"; return 1
     fi
     if grep -qE "Segmentation fault|sigSegv::sigHandler|sigFpe::sigHandler|core dumped" "$log"; then
-        echo "FAIL $name: crashed (see $log)"; return 1
+        sgVerdict "$name" 0 "crashed (see $log)"; return 1
     fi
     local p
     for p in "$@"; do
         if ! grep -qF -- "$p" "$log"; then
-            echo "FAIL $name: the error does not name '$p' (see $log)"; return 1
+            sgVerdict "$name" 0 "the error does not name '$p' (see $log)"; return 1
         fi
     done
-    echo "PASS $name: FatalError naming $*"
+    sgVerdict "$name" 1 "FatalError naming $*"
 }
