@@ -24,6 +24,72 @@ sgMeshDrop() {
         && setAlphaField > log.setAlphaField 2>&1)
 }
 
+# sgGranuleCase CASE [OPTION ...]: the 200 um test granule of the
+# validation folders: tutorials/singleGranule shrunk to a drop of radius
+# 100 um at the centre of a 0.4 mm box of 12^3 cells (the tutorial's 33 um
+# cells), meshed, alpha set (sgMeshDrop) and packed by granulePack (20 um
+# particles at 30 vol%, seed 1). Options (edits in the order given, after
+# the shrink and before the mesh):
+#   -set FILE ENTRY VALUE   a dictionary entry (sgSet)
+#   -edit "FUNCTION [ARG ...]"   FUNCTION ARG ... CASE: edits sgSet can not
+#                           make (patches, copied dictionaries)
+#   -box L N R              box edge [m], cells per direction and the
+#                           granule's radius [m] (drop and packing, at the
+#                           box's centre; paperStudies' other sizes)
+#   -drop R | plane         the liquid only: a drop of radius R [m] (1: the
+#                           box full of liquid), or liquid below the box's
+#                           mid-plane (flat surfaces); the packing stays
+#   -pack "OPTIONS"         granulePack's options other than radius, centre
+#                           and seed (default: -diameter 20e-6 -fraction 0.3)
+#   -seed S                 granulePack's seed
+#   -tutorial NAME          another tutorial, shrunk alike
+#   -noPack                 mesh and drop only (evaporatingDrop: no cloud)
+# Returns non-zero when the mesh, the drop or the packing fails (their
+# logs are in the case).
+sgGranuleCase() {
+    local c="$1"; shift
+    local tut=singleGranule L=0.4e-3 N=12 R=100e-6 centre="(2e-4 2e-4 2e-4)" drop=
+    local pack="-diameter 20e-6 -fraction 0.3" seed=1 doPack=1 plane=0
+    local edits=() sets=()
+    # the options first: the edits apply after the shrink
+    while [ $# -gt 0 ]; do
+        case "$1" in
+            -set) sets+=("$2" "$3" "$4"); edits+=(set); shift 4 ;;
+            -edit) sets+=("$2"); edits+=(edit); shift 2 ;;
+            -box) L="$2"; N="$3"; R="$4"
+                  centre=$(awk "BEGIN{h = $2/2; print \"(\" h \" \" h \" \" h \")\"}")
+                  shift 4 ;;
+            -drop) if [ "$2" = plane ]; then plane=1; else drop="$2"; fi; shift 2 ;;
+            -pack) pack="$2"; shift 2 ;;
+            -seed) seed="$2"; shift 2 ;;
+            -tutorial) tut="$2"; shift 2 ;;
+            -noPack) doPack=0; shift ;;
+            *) echo "sgGranuleCase: unknown option $1" >&2; return 1 ;;
+        esac
+    done
+    sgCopyCase "$SPRAYGRANULE_DIR/tutorials/$tut" "$c"
+    sed -i "s/^scale .*/scale   $L;/; s/^N .*/N       $N;/" "$c/system/blockMeshDict"
+    if [ "$plane" = 1 ]; then
+        sgSet "$c" system/setAlphaFieldDict type plane
+        sgSet "$c" system/setAlphaFieldDict direction "(0 0 1)"
+    else
+        sgSet "$c" system/setAlphaFieldDict radius "${drop:-$R}"
+    fi
+    sgSet "$c" system/setAlphaFieldDict origin "$centre"
+    local i=0 k
+    for k in "${edits[@]}"; do
+        if [ "$k" = set ]; then
+            sgSet "$c" "${sets[$i]}" "${sets[$((i + 1))]}" "${sets[$((i + 2))]}"; i=$((i + 3))
+        else
+            ${sets[$i]} "$c" || return 1; i=$((i + 1))
+        fi
+    done
+    sgMeshDrop "$c" || return 1
+    [ "$doPack" = 1 ] || return 0
+    (cd "$c" && granulePack -radius "$R" -centre "$centre" -seed "$seed" $pack \
+        > log.granulePack 2>&1)
+}
+
 # Verdict lines and result rows: bin/sgResults.py, the same code as the
 # Python scripts use. Each prints its line; with SG_RESULTS set (a
 # results.csv) it also appends its row (runtime_s: SG_RUNTIME). Options

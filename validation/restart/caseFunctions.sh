@@ -1,13 +1,11 @@
 # Cases and steps shared by Alltest and Allrun (bash; source after
 # etc/bashrc and bin/caseTools.sh)
 #
-# The case: tutorials/singleGranule shrunk as validation/granuleCase does
-# (200 um drop, ~300 particles of 20 um at 30 vol%, 12^3 cells of 33 um):
+# The case: the 200 um test granule (bin/caseTools.sh sgGranuleCase: ~300
+# particles of 20 um at 30 vol%, 12^3 cells of 33 um) with the tutorial's
 # capillary force, Stokes drag, wet/dry cohesion and friction (mu = 2), so
 # that within 0.5 ms the packing is full of sliding contacts with
 # tangential histories (collision records).
-
-tut="$SPRAYGRANULE_DIR/tutorials/singleGranule"
 
 # rsCase CASE MODEL WRITEINTERVAL ENDTIME [WRITECONTROL]: the small granule
 # with collisionModel MODEL (pairCollision | granularCollision), written
@@ -16,19 +14,13 @@ tut="$SPRAYGRANULE_DIR/tutorials/singleGranule"
 # readable)
 rsCase() {
     local c="$1" model="$2" wi="$3" end="$4" wc="${5:-timeStep}"
-    sgCopyCase "$tut" "$c"
-    sed -i 's/^scale .*/scale   0.4e-3;/; s/^N .*/N       12;/' "$c/system/blockMeshDict"
-    sgSet "$c" system/setAlphaFieldDict radius 100e-6
-    sgSet "$c" system/setAlphaFieldDict origin "(2e-4 2e-4 2e-4)"
-    sgSet "$c" system/controlDict writeControl "$wc"
-    sgSet "$c" system/controlDict writeInterval "$wi"
-    sgSet "$c" system/controlDict endTime "$end"
-    sgSet "$c" system/controlDict writePrecision 17
-    sgSet "$c" system/controlDict writeFormat ascii
-    sgSet "$c" constant/kinematicCloudProperties subModels.collisionModel "$model"
-    sgMeshDrop "$c"
-    (cd "$c" && granulePack -radius 100e-6 -centre '(2e-4 2e-4 2e-4)' -diameter 20e-6 \
-        -fraction 0.3 -seed 1 > log.granulePack 2>&1)
+    sgGranuleCase "$c" \
+        -set system/controlDict writeControl "$wc" \
+        -set system/controlDict writeInterval "$wi" \
+        -set system/controlDict endTime "$end" \
+        -set system/controlDict writePrecision 17 \
+        -set system/controlDict writeFormat ascii \
+        -set constant/kinematicCloudProperties subModels.collisionModel "$model"
 }
 
 # rsRun CASE NP LOG: the solver, serial (NP 1) or on NP ranks

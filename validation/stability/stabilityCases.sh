@@ -1,13 +1,12 @@
 # The stability suite's cases (bash; source after etc/bashrc and bin/caseTools.sh).
-# Each row is the singleGranule tutorial shrunk like validation/granuleCase
-# (200 um drop, ~300 particles of 20 um at 30 vol%, 0.4 mm box, 33 um cells)
-# with one parameter changed against the tutorial's base values.
+# Each row is the 200 um test granule (bin/caseTools.sh sgGranuleCase: ~300
+# particles of 20 um at 30 vol%, 0.4 mm box, 33 um cells) with one parameter
+# changed against the tutorial's base values.
 #   stabMakeCase ROW DIR [COLLISION]   build the case of a row
 #   stabRows                           every row, in the order of the README
 # COLLISION: granularCollision (the fast engine, serial; default) or
 # pairCollision (OpenFOAM's stock path, serial or parallel)
 
-stabTut="$SPRAYGRANULE_DIR/tutorials/singleGranule"
 stabKcp=constant/kinematicCloudProperties
 # The pair law's coefficients live in two dictionaries (engine and stock
 # path): every edit goes to both, so a row is the same with either model
@@ -25,29 +24,9 @@ stabContact() {
     sgSet "$1" $stabKcp $stabStock.$2 "$3"
 }
 
-# stabBase DIR COLLISION: the shrunk tutorial, meshed, drop set; no packing yet
-stabBase() {
-    local c="$1"
-    sgCopyCase "$stabTut" "$c"
-    sed -i 's/^scale .*/scale   0.4e-3;/; s/^N .*/N       12;/' "$c/system/blockMeshDict"
-    sgSet "$c" system/setAlphaFieldDict radius 100e-6
-    sgSet "$c" system/setAlphaFieldDict origin "(2e-4 2e-4 2e-4)"
-    sgSet "$c" system/controlDict writeInterval 0.0005
-    sgSet "$c" $stabKcp subModels.collisionModel "${2:-granularCollision}"
-    sgMeshDrop "$c"
-}
-
-# stabPack DIR granulePack-options: the packing in the drop (seed 1)
-stabPack() {
-    local c="$1"; shift
-    (cd "$c" && granulePack -radius 100e-6 -centre '(2e-4 2e-4 2e-4)' \
-        -seed 1 "$@" > log.granulePack 2>&1)
-}
-
-stabMakeCase() {
-    local row="$1" c="$2" coll="${3:-granularCollision}"
-    stabBase "$c" "$coll"
-    local pack="-fraction 0.3 -diameter 20e-6"
+# stabRow ROW CASE: the row's change against the base (before the mesh)
+stabRow() {
+    local row="$1" c="$2"
     case "$row" in
         base) ;;
         E_x100)    stabContact "$c" E 1e9; sgSet "$c" $stabKcp constantProperties.youngsModulus 1e9 ;;
@@ -66,7 +45,6 @@ stabMakeCase() {
         bimodal_5)
             # radius ratio 5: 20 um and 4 um, 10 % of the solid volume in the
             # small ones (270 + 3750 particles); one manualInjection per size
-            pack="-fraction 0.3 -diameter 20e-6 -diameter2 4e-6 -share2 0.1"
             local inj=subModels.injectionModels
             sgSet "$c" $stabKcp $inj.dropSmall \
                 "$(foamDictionary -entry $inj.drop -value "$c/$stabKcp")"
@@ -76,9 +54,27 @@ stabMakeCase() {
         dense_60)
             # 20 um particles jam near 0.55 in this drop (R/r = 10, the wall
             # keeps them apart): 13 um ones reach 0.6 (2185 particles)
-            pack="-fraction 0.6 -diameter 13e-6"
             sgSet "$c" $stabKcp subModels.injectionModels.drop.sizeDistribution.fixedValueDistribution.value 13e-6 ;;
         *) echo "stabMakeCase: unknown row $row" >&2; return 1 ;;
     esac
-    stabPack "$c" $pack
+}
+
+# stabPackOptions ROW: the row's granulePack options
+stabPackOptions() {
+    case "$1" in
+        bimodal_5) echo "-fraction 0.3 -diameter 20e-6 -diameter2 4e-6 -share2 0.1" ;;
+        dense_60)  echo "-fraction 0.6 -diameter 13e-6" ;;
+        *)         echo "-fraction 0.3 -diameter 20e-6" ;;
+    esac
+}
+
+# stabMakeCase ROW DIR [COLLISION]: the 200 um test granule (sgGranuleCase)
+# written every 0.5 ms, with the row's change
+stabMakeCase() {
+    local row="$1" c="$2" coll="${3:-granularCollision}"
+    sgGranuleCase "$c" \
+        -set system/controlDict writeInterval 0.0005 \
+        -set $stabKcp subModels.collisionModel "$coll" \
+        -edit "stabRow $row" \
+        -pack "$(stabPackOptions "$row")"
 }
