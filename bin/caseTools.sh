@@ -90,6 +90,18 @@ sgGranuleCase() {
         > log.granulePack 2>&1)
 }
 
+# sgPackingDensity [-cluster] [LOG]: the packing density of the last time a
+# granuleAnalysis log (or its output on stdin) reports: of the hull of all
+# particles, or (-cluster) of the largest cluster of touching particles
+sgPackingDensity() {
+    local pat='s/.*: N [0-9]*, packing density \([0-9.eE+-]*\).*/\1/p'
+    if [ "$1" = -cluster ]; then
+        pat='s/.*largest cluster of touching particles.*packing density \([0-9.eE+-]*\).*/\1/p'
+        shift
+    fi
+    sed -n "$pat" "$@" | tail -1
+}
+
 # Verdict lines and result rows: bin/sgResults.py, the same code as the
 # Python scripts use. Each prints its line; with SG_RESULTS set (a
 # results.csv) it also appends its row (runtime_s: SG_RUNTIME). Options

@@ -27,7 +27,6 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bin"))
 import sgLog  # noqa: E402
 
-NUM = r"([-+0-9.eE]+|nan|-?inf)"
 ALPHA_TOL = 1e-6      # the evaporation issue's bound on alpha
 BALANCE_TOL = 1e-6    # liquid bookkeeping |V0 - Vevap - V|/V0
 
@@ -116,7 +115,8 @@ def ke_bound(case):
 
 
 def parse(log):
-    """Per-step figures of the log beyond sgLog's."""
+    """Whole-run figures of the log: each line's fields from sgLog, and
+    whether the run ended, its NaN lines and its FatalError's text."""
     out = {"KE": [], "t": [], "mass": [], "nCur": [], "overlap": 0.0, "speed": 0.0,
            "demStep": [], "injected": 0, "nan": 0, "fatal": "", "dried": False, "ended": False}
     t = 0.0
@@ -125,38 +125,23 @@ def parse(log):
     in_fatal = False
     with open(log, errors="replace") as f:
         for line in f:
-            if line.startswith("Time = "):
-                t = float(line.split()[2])
-            elif "Linear kinetic energy" in line:
-                ke_lin = float(line.split("=")[1])
-            elif "Rotational kinetic energy" in line:
-                out["KE"].append(ke_lin + float(line.split("=")[1]))
+            got = sgLog.fields(line)
+            t = got.get("t", t)
+            ke_lin = got.get("KElinear", ke_lin)
+            if "KErot" in got:
+                out["KE"].append(ke_lin + got["KErot"])
                 out["t"].append(t)
-            elif "Current mass in system" in line:
-                out["mass"].append(float(line.split("=")[1]))
-            elif "Current number of parcels" in line:
-                out["nCur"].append(int(line.split("=")[1]))
-            elif line.startswith("Stability: max overlap"):
-                m = re.search(r"h/r = " + NUM + r", max parcel speed " + NUM, line)
-                if m:
-                    out["overlap"] = max(out["overlap"], float(m.group(1)))
-                    out["speed"] = max(out["speed"], float(m.group(2)))
-            elif "collision step" in line:
-                m = re.search(r"collision step " + NUM, line)
-                if m:
-                    out["demStep"].append(float(m.group(1)))
-            elif re.search(r"sub-steps of " + NUM, line):
-                m = re.search(r"sub-steps of " + NUM + r"(?: to " + NUM + r")?", line)
-                out["demStep"].append(float(m.group(1)))
-                if m.group(2):
-                    out["demStep"].append(float(m.group(2)))
-            elif re.search(r"^\s+(\d+) move-collide subCycles", line):
-                out.setdefault("subCycles", []).append(int(line.split()[0]))
-            elif "Added" in line and "new parcels" in line:
-                out["injected"] += int(line.split()[1])
-            elif "the granule is dry" in line:
-                out["dried"] = True
-            elif line.startswith("End"):
+            if "massCurrent" in got:
+                out["mass"].append(got["massCurrent"])
+            if "nCurrent" in got:
+                out["nCur"].append(got["nCurrent"])
+            if "overlap" in got:
+                out["overlap"] = max(out["overlap"], got["overlap"])
+                out["speed"] = max(out["speed"], got["speed"])
+            out["demStep"] += got.get("demStep", [])
+            out["injected"] += got.get("added", 0)
+            out["dried"] = out["dried"] or "dry" in got
+            if line.startswith("End"):
                 out["ended"] = True
             if re.search(r"(?<![A-Za-z])(nan|-?inf)(?![A-Za-z])", line, re.I) and "=" in line:
                 out["nan"] += 1

@@ -49,6 +49,7 @@ sys.path.insert(0, os.path.join(os.environ.get("SPRAYGRANULE_DIR",
                                              os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..")),
                                 "bin"))
 import demLog  # noqa: E402  (the driver's 'DEM t ...' lines)
+import sgLog  # noqa: E402  (the engine's sub-step and OpenFOAM's time lines)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 BENCH = "/work/shared/bench/dem-bed"
@@ -153,9 +154,7 @@ def run_engine(out, adaptive=False, nProcs=1):
         collapseWall=n*NSTEPS/(nProcs*wCollapse),
         packedWall=n*NSTEPS/(nProcs*wPacked),
         cpu=rows[-1][6],
-        nSub=sum(int(m.group(1)) for m in
-                 (re.match(r"^\s+granularCollision: (\d+) sub-steps", l)
-                  for l in open(os.path.join(d, "log.run"))) if m),
+        nSub=sum(sgLog.values(os.path.join(d, "log.run"), "demSubSteps")),
         wall=wall, rss=rss, n=n,
         KE=(rows[nFluid - 1][2], rows[-1][2]),
         contacts=(rows[nFluid - 1][3], rows[-1][3]),
@@ -185,9 +184,8 @@ def run_stock(out, nProcs=1):
     t0 = time.time()
     rc = sh(cmd, d, "log.run")
     wall = time.time() - t0
-    pat = re.compile(r"^ExecutionTime = (\S+) s\s+ClockTime = (\S+) s")
-    tt = [(float(m.group(1)), float(m.group(2))) for m in
-          (pat.match(l) for l in open(os.path.join(d, "log.run"))) if m]
+    log = os.path.join(d, "log.run")
+    tt = list(zip(sgLog.values(log, "cpu"), sgLog.values(log, "clock")))
     times = [t[0] for t in tt]
     if rc or len(times) < STOCK_STEPS:
         print("stock run failed (rc %d), see %s/log.run" % (rc, d))

@@ -29,6 +29,7 @@ sys.path.insert(0, os.path.join(os.environ.get("SPRAYGRANULE_DIR",
                                              os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..")),
                                 "bin"))
 import demLog  # noqa: E402  (the driver's 'DEM t ...' lines)
+import sgLog  # noqa: E402  (the solver's lines)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 CASE = os.path.join(HERE, "..", "cases", "small")
@@ -250,8 +251,7 @@ def granule_check(out):
             rc = subprocess.run(["sprayGranuleFoam", "-case", d], stdout=log,
                                 stderr=subprocess.STDOUT).returncode
         ru1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-        ke = [float(l.split()[-1]) for l in open(os.path.join(d, "log.run"))
-              if "Linear kinetic energy" in l]
+        ke = sgLog.values(os.path.join(d, "log.run"), "KElinear")
         res[path] = (rc, ke, ru1.ru_utime - ru0.ru_utime)
     (rcS, s, cS), (rcE, e, cE) = res["stock"], res["engine"]
     if rcS or rcE or not s or len(s) != len(e):
