@@ -67,28 +67,35 @@ rsLatest() {
     (cd "$d" && ls -d [0-9]* 2>/dev/null | sort -g | tail -1)
 }
 
-# rsCompare NAME A B TIME TOLX TOLXI [TOLMISS]: PASS/FAIL lines for the
-# particle positions (max |dx|/d), the tangential histories (max |dxi| /
-# max |xi|) and the records (every one of A in B and back: fewer than
-# TOLMISS, default 0.5, missing on one side); a row per figure in $RS_CSV
-# when set
+# rsCompare NAME A B TIME TOLX TOLXI [TOLMISS]: PASS/FAIL lines and rows
+# (bin/sgResults.py, to $SG_RESULTS) for the particle positions (max
+# |dx|/d), the tangential histories (max |dxi| / max |xi|) and the records
+# (every one of A in B and back: fewer than TOLMISS, default 0.5, records or
+# particles missing on one side), a row of the contact records compared.
+# With RS_INFO set (a reason): INFO lines, the path is reported, not a target
 rsCompare() {
     local name="$1" a="$2" b="$3" t="$4" tolX="$5" tolXi="$6" tolMiss="${7:-0.5}" tb="$4"
     local out ok=0
-    out=$(python3 compareStates.py "$a" "$b" "$t" --timeB "$tb") || { echo "FAIL $name: compareStates.py"; return 1; }
+    out=$(python3 compareStates.py "$a" "$b" "$t" --timeB "$tb") \
+        || { sgVerdict "$name" 0 "compareStates.py failed"; return 1; }
     get() { awk -v k="$1" '$1==k {print $2}' <<< "$out"; }
-    local dx dxi miss recs n
+    local dx dxi miss recs n rt="${RS_RUNTIME:-}"
     dx=$(get dx_over_d); dxi=$(get dxi_rel); miss=$(get recordsMissing); recs=$(get recordsA)
     n=$(( $(get nA) - $(get nB) ))
-    sgCheck "${name}_positions" "$dx" "<" "$tolX" "max |dx|/d at t = $t" || ok=1
-    sgCheck "${name}_tangentialHistory" "$dxi" "<" "$tolXi" "max |dxi|/max|xi| over $recs contact records" || ok=1
-    sgCheck "${name}_recordsBack" "$(( ${miss:-1} + ${n#-} ))" "<" "$tolMiss" "records or particles missing on one side (of $recs)" || ok=1
-    if [ -n "$RS_CSV" ]; then
-        echo "${name}_positions,$dx,$tolX,d,${RS_RUNTIME:-}" >> "$RS_CSV"
-        echo "${name}_tangentialHistory,$dxi,$tolXi,-,${RS_RUNTIME:-}" >> "$RS_CSV"
-        echo "${name}_recordsMissing,$miss,$tolMiss,-,${RS_RUNTIME:-}" >> "$RS_CSV"
-        echo "${name}_contactRecords,$recs,,-,${RS_RUNTIME:-}" >> "$RS_CSV"
-    fi
+    miss=$(( ${miss:-1} + ${n#-} ))
+    local q v tol unit what
+    while read -r q v tol unit what; do
+        if [ -n "$RS_INFO" ]; then
+            sgInfo -unit "$unit" -runtime "$rt" "${name}_$q" "$v" "$v $what (tolerance $tol)" "$RS_INFO"
+        else
+            sgCheck -target "$tol" -unit "$unit" -runtime "$rt" "${name}_$q" "$v" "<" "$tol" "$what" || ok=1
+        fi
+    done <<EOF
+positions $dx $tolX d max |dx|/d at t = $t
+tangentialHistory $dxi $tolXi - max |dxi|/max|xi| over $recs contact records
+recordsMissing $miss $tolMiss - records or particles missing on one side (of $recs)
+EOF
+    sgRow "${name}_contactRecords" "$recs" "" - "$rt"
     return $ok
 }
 
@@ -126,6 +133,13 @@ rsTimed() {
     return $rc
 }
 
+# rsStockInfo [MODEL]: with RS_STOCK_INFO set (Allrun), the reason the stock
+# pairCollision path's comparisons are INFO, not targets; nothing otherwise
+# or for the engine
+rsStockInfo() {
+    case "${1:-pairCollision}" in pairCollision) echo "${RS_STOCK_INFO:-}" ;; esac
+}
+
 # rsSuite WORK N1 N2 END: every restart path, stopped at step N1 and compared
 # at step N2 (END: an endTime between steps N2 and N2 + 1); PASS/FAIL lines
 rsSuite() {
@@ -145,12 +159,13 @@ rsSuite() {
         fi
         rsTimed rsRun "$w/serial_$m" 1 log.sprayGranuleFoam
         t1=$(rsTimeOfStep "$w/serial_$m" "$n1"); t2=$(rsTimeOfStep "$w/serial_$m" "$n2")
-        [ -n "$t1" ] && [ -n "$t2" ] || { echo "FAIL serial_$m: no time directory at steps $n1/$n2"; st=1; continue; }
+        [ -n "$t1" ] && [ -n "$t2" ] || { sgVerdict serial_$m 0 "no time directory at steps $n1/$n2"; st=1; continue; }
         rsFork "$w/serial_$m" "$w/serial_${m}_restart" "$t1"
         rsTimed rsRun "$w/serial_${m}_restart" 1 log.sprayGranuleFoam
-        grep -q "restarted the sub-cycle memory" "$w/serial_${m}_restart/log.sprayGranuleFoam" \
-            || { echo "FAIL serial_${m}_memory: the sub-cycle memory was not read back"; st=1; }
-        rsCompare "restart_serial_$m" "$w/serial_$m" "$w/serial_${m}_restart" "$t2" 1e-10 1e-8 || st=1
+        grep -q "restarted the sub-cycle memory" "$w/serial_${m}_restart/log.sprayGranuleFoam"
+        sgVerdict serial_${m}_memory $(( $? == 0 )) "the restart read the sub-cycle memory back" || st=1
+        RS_INFO="$(rsStockInfo $m)" rsCompare "restart_serial_$m" "$w/serial_$m" "$w/serial_${m}_restart" "$t2" 1e-10 1e-8 \
+            || st=1
     done
     echo "t1 = $t1 (step $n1), t2 = $t2 (step $n2)"
 
@@ -165,7 +180,7 @@ rsSuite() {
     # Same decomposition, but the round-off of the stock path's first
     # restarted step (README) grows faster on 2 ranks: 9.5e-8 in the
     # histories after 25 steps
-    rsCompare restart_parallel_pairCollision "$p" "$p"_restart "$t2" 1e-9 1e-6 || st=1
+    RS_INFO="$(rsStockInfo)" rsCompare restart_parallel_pairCollision "$p" "$p"_restart "$t2" 1e-9 1e-6 || st=1
 
     # Reference for the paths that change the decomposition: how far an
     # uninterrupted serial and an uninterrupted 2-rank run are apart at t2
@@ -180,12 +195,13 @@ rsSuite() {
     refXi=$(awk '$1=="dxi_rel"{print $2}' <<< "$ref")
     refMiss=$(awk '$1=="recordsMissing"{print $2}' <<< "$ref")
     refRecs=$(awk '$1=="recordsA"{print $2}' <<< "$ref")
-    echo "INFO uninterrupted serial vs 2 ranks at t2: max |dx|/d $refX, histories $refXi, records on one side only $refMiss of $refRecs"
-    if [ -n "$RS_CSV" ]; then
-        echo "uninterrupted_serialVsParallel_positions,$refX,,d," >> "$RS_CSV"
-        echo "uninterrupted_serialVsParallel_tangentialHistory,$refXi,,-," >> "$RS_CSV"
-        echo "uninterrupted_serialVsParallel_recordsMissing,$refMiss,,-," >> "$RS_CSV"
-    fi
+    local why="the reference spread of the paths that change the decomposition"
+    sgInfo -unit d uninterrupted_serialVsParallel_positions "$refX" \
+        "$refX max |dx|/d, uninterrupted serial vs 2 ranks at t2" "$why"
+    sgInfo uninterrupted_serialVsParallel_tangentialHistory "$refXi" \
+        "$refXi max |dxi|/max|xi|, uninterrupted serial vs 2 ranks at t2" "$why"
+    sgInfo uninterrupted_serialVsParallel_recordsMissing "$refMiss" \
+        "$refMiss of $refRecs records on one side only, uninterrupted serial vs 2 ranks at t2" "$why"
     local tolX tolXi tolMiss
     # The histories' maximum is set by a few sliding contacts and jumps
     # between runs: four times the spread for them (measured after 5 steps:
@@ -202,8 +218,9 @@ rsSuite() {
     (cd "$r"_plain && reconstructPar -time "$t1" > log.reconstructPar 2>&1 && rm -rf processor*)
     local nDefault
     nDefault=$(rsRecordFields "$r"_plain/"$t1")
-    echo "INFO reconstructPar_ascii_default: $nDefault of 7 collisionRecords* fields reconstructed (v1912 skips the ASCII labelFieldField/vectorFieldField ones)"
-    [ -n "$RS_CSV" ] && echo "reconstructPar_default_recordFields,$nDefault,,-," >> "$RS_CSV"
+    sgInfo reconstructPar_default_recordFields "$nDefault" \
+        "$nDefault of 7 collisionRecords* fields reconstructed by plain reconstructPar" \
+        "v1912 skips the ASCII labelFieldField/vectorFieldField ones: bin/sgReconstructPar"
     # ... and the restart from it stops (not silently without histories)
     (cd "$r"_plain && timeout 120 sprayGranuleFoam > log.sprayGranuleFoam 2>&1)
     sgExpectFatal reconstructPar_plain_restartRefused "$r"_plain/log.sprayGranuleFoam \
@@ -211,13 +228,13 @@ rsSuite() {
     (cd "$r" && "$SPRAYGRANULE_DIR"/bin/sgReconstructPar -time "$t1" > log.reconstructPar 2>&1)
     local nFixed
     nFixed=$(rsRecordFields "$r/$t1")
-    sgCheck reconstructPar_sgReconstructPar_recordFields "$nFixed" ">" 6.5 "collisionRecords* fields after bin/sgReconstructPar (of 7)" || st=1
-    [ -n "$RS_CSV" ] && echo "reconstructPar_sg_recordFields,$nFixed,7,-," >> "$RS_CSV"
+    sgCheck -target 7 reconstructPar_sg_recordFields "$nFixed" ">" 6.5 \
+        "collisionRecords* fields after bin/sgReconstructPar (of 7)" || st=1
     rsCompare reconstructed_t1 "$p" "$r" "$t1" 1 1e-15 || st=1
     # 2 ranks -> serial, against the uninterrupted 2 ranks
     rm -rf "$r"/processor*
     rsContinue "$r" 1
-    rsCompare restart_parallelToSerial "$p" "$r" "$t2" "$tolX" "$tolXi" "$tolMiss" || st=1
+    RS_INFO="$(rsStockInfo)" rsCompare restart_parallelToSerial "$p" "$r" "$t2" "$tolX" "$tolXi" "$tolMiss" || st=1
 
     # 4. serial -> decomposePar -> 2 ranks, against the uninterrupted serial
     local s="$w/decomposed"
@@ -226,11 +243,12 @@ rsSuite() {
     # the serial <t>/uniform (the sub-cycle memory and uniform/time live
     # there), so the processor folders would not stand on their own
     (cd "$s" && decomposePar -copyUniform -time "$t1" > log.decomposePar 2>&1)
-    sgCheck decomposePar_recordFields "$(rsRecordFields "$s/processor0/$t1")" ">" 6.5 \
+    sgCheck -target 7 decomposePar_recordFields "$(rsRecordFields "$s/processor0/$t1")" ">" 6.5 \
         "collisionRecords* fields decomposed (of 7)" || st=1
     rm -rf "$s/$t1"     # the run must read the processor folders only
     rsContinue "$s" 2
-    rsCompare restart_serialToParallel "$w/serial_pairCollision" "$s" "$t2" "$tolX" "$tolXi" "$tolMiss" || st=1
+    RS_INFO="$(rsStockInfo)" rsCompare restart_serialToParallel "$w/serial_pairCollision" "$s" "$t2" "$tolX" "$tolXi" "$tolMiss" \
+        || st=1
 
     # Sensitivity: the serial engine restarted with every tangential history
     # zeroed must fail the serial check
@@ -246,15 +264,19 @@ body = re.sub(r"\((%s) (%s) (%s)\)" % (num, num, num), "(0 0 0)", s[i:])
 open(f, "w").write(s[:i] + body)
 PY
     rsRun "$z" 1 log.sprayGranuleFoam
-    if RS_CSV= rsCompare restart_zeroedHistories "$w/serial_granularCollision" "$z" "$t2" 1e-10 1e-8 > "$w/zeroed.txt"; then
-        echo "FAIL sensitivity_zeroedHistories: a restart without the tangential histories passes the check"; st=1
-    else
-        echo "PASS sensitivity_zeroedHistories: a restart with the histories zeroed fails the check ($(grep positions "$w/zeroed.txt" | sed 's/.*: //'))"
-    fi
-    # A row without a target: this one must miss the serial tolerance
-    [ -n "$RS_CSV" ] && python3 compareStates.py "$w/serial_granularCollision" "$z" "$t2" \
-        | awk '$1=="dx_over_d"{print "sensitivity_zeroedHistories_positions," $2 ",,d,"}
-               $1=="dxi_rel"{print "sensitivity_zeroedHistories_tangentialHistory," $2 ",,-,"}' >> "$RS_CSV"
+    # (its own lines and rows aside: they are the object of this check)
+    SG_RESULTS= RS_INFO= rsCompare restart_zeroedHistories "$w/serial_granularCollision" "$z" "$t2" 1e-10 1e-8 \
+        > "$w/zeroed.txt"
+    local caught=$?
+    sgVerdict sensitivity_zeroedHistories $(( caught != 0 )) \
+        "a restart with the histories zeroed fails the check ($(grep positions "$w/zeroed.txt" | sed 's/.*: //'))" \
+        || st=1
+    # The figures it missed by (rows without a target)
+    local zx zxi
+    read -r zx zxi < <(python3 compareStates.py "$w/serial_granularCollision" "$z" "$t2" \
+        | awk '$1=="dx_over_d"{x=$2} $1=="dxi_rel"{xi=$2} END{print x, xi}')
+    sgRow sensitivity_zeroedHistories_positions "$zx" "" d
+    sgRow sensitivity_zeroedHistories_tangentialHistory "$zxi" "" -
 
     # 5. Killed while writing
     rsKill "$w" "$w/serial_granularCollision" "$t2" || st=1
@@ -276,9 +298,9 @@ rsKill() {
     local killedAt prev
     killedAt=$(get killedAt); prev=$(get previous)
     if [ "$killedAt" = none ] || [ -z "$killedAt" ] || [ "$(get killedComplete)" = 1 ]; then
-        echo "FAIL killDuringWrite: the solver was not caught while writing ($out)"; return 1
+        sgVerdict killDuringWrite 0 "the solver was not caught while writing ($out)"; return 1
     fi
-    echo "PASS killDuringWrite: killed (SIGKILL) while writing $killedAt: $(get filesInKilled) files there (uniform/time written: $(get hadUniformTime)), previous complete time $prev"
+    sgVerdict killDuringWrite 1 "killed (SIGKILL) while writing $killedAt: $(get filesInKilled) files there (uniform/time written: $(get hadUniformTime)), previous complete time $prev"
     # The previous directory holds what a complete one holds
     local nRef nPrev
     nRef=$(cd "$ref/$(rsTimeOfStep "$ref" 5)" && find . -type f | wc -l)
@@ -291,9 +313,9 @@ rsKill() {
     local clean
     clean=$("$SPRAYGRANULE_DIR"/bin/sgCleanIncompleteTimes "$k" | tail -1)
     if [ "$clean" = "latest complete: $prev" ]; then
-        echo "PASS killDuringWrite_clean: sgCleanIncompleteTimes moved $killedAt aside, $clean"
+        sgVerdict killDuringWrite_clean 1 "sgCleanIncompleteTimes moved $killedAt aside, $clean"
     else
-        echo "FAIL killDuringWrite_clean: $clean (expected $prev)"; st=1
+        sgVerdict killDuringWrite_clean 0 "$clean (expected $prev)"; st=1
     fi
     (cd "$k" && timeout 600 sprayGranuleFoam > log.sprayGranuleFoam 2>&1)
     rsCompare restart_afterKill "$ref" "$k" "$t2" 1e-10 1e-8 || st=1
