@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Read the per-step lines of granularCollisionDriver (applications/test/
-granularCollision) into dictionaries (no OpenFOAM needed).
+"""Read the per-step lines of granularCollisionDriver (applications/
+utilities/granularCollisionDriver) into dictionaries (no OpenFOAM needed).
 
 A line reads 'DEM t <t> parcels <n> KE <J> contacts <n> xMean <x> <y> <z>
 evolve <s> evolveCpu <s> cpuSum <s> mass <kg>': every word is a key, the
