@@ -41,7 +41,15 @@ def _vec(m, i):
 
 
 def fields(line):
-    """The figures of one log line, by key ({} for any other line)"""
+    """The figures of one log line, by key ({} for any other line, and for a
+    line cut short: a run killed while it printed)"""
+    try:
+        return _fields(line)
+    except (ValueError, IndexError):
+        return {}
+
+
+def _fields(line):
     if line.startswith("Time = "):
         return {"t": float(line.split()[2])}
     if line.startswith("deltaT = "):
@@ -68,7 +76,7 @@ def fields(line):
         if len(w) > 7 and w[5] == "CPU":
             out["cloudCpu"] = float(w[7])
         return out
-    if line.startswith("ExecutionTime"):
+    if line.startswith("ExecutionTime = "):
         w = line.split()
         out = {"cpu": float(w[2])}
         if len(w) > 6 and w[4] == "ClockTime":
