@@ -3,9 +3,10 @@
 (see Alltest for the case). The bed case is validation/performance/demBed/
 engine with 512 particles instead of 5184.
 
-Usage: engineParallel.py --work DIR [--steps N] [--np 2,4] [--csv FILE]
+Usage: engineParallel.py --work DIR [--steps N] [--np 2,4] [--csv FILE [--append]]
 Prints one PASS/FAIL line per check and exits 1 when one fails; with --csv
-also writes the figures (quantity,value,target,unit,runtime_s).
+also writes each check's row (quantity,value,target,unit,runtime_s), through
+the validation kit (bin/sgResults.py); --append adds them to FILE.
 """
 import argparse
 import math
@@ -20,6 +21,10 @@ sys.path.insert(0, os.path.join(os.environ.get("SPRAYGRANULE_DIR",
                                              os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")),
                                 "bin"))
 import demLog  # noqa: E402  (the driver's 'DEM t ...' lines)
+import sgResults  # noqa: E402  (the rows and verdict lines)
+
+# The rows and lines of this run (main sets the file)
+res = sgResults.Results(None)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TEMPLATE = os.path.join(HERE, "..", "performance", "demBed", "engine")
@@ -115,13 +120,13 @@ def run(work, steps, nProcs, shift=0.0):
     d = os.path.join(work, "np%d" % nProcs + ("shifted" if shift else ""))
     pts = make_case(d, steps, nProcs, shift)
     if sh(["blockMesh"], d, "log.blockMesh"):
-        print("FAIL engineParallel_np%d_blockMesh: see %s" % (nProcs, d))
+        res.verdict("engineParallel_np%d_blockMesh" % nProcs, False, "see %s" % d)
         return None
     cmd = ["granularCollisionDriver"]
     if nProcs > 1:
         if sh(["decomposePar"], d, "log.decomposePar"):
-            print("FAIL engineParallel_np%d_decomposePar: see %s"
-                  % (nProcs, d))
+            res.verdict("engineParallel_np%d_decomposePar" % nProcs, False,
+                        "see %s" % d)
             return None
         # Waiting ranks yield the core: the machine is shared, and 4
         # ranks on 2 cores would otherwise spin against each other
@@ -136,8 +141,9 @@ def run(work, steps, nProcs, shift=0.0):
             for r in demLog.read(os.path.join(d, "log.run"),
                                  need=("xMean", "evolveCpu", "mass"))]
     if rc or len(rows) != steps//NSUB:
-        print("FAIL engineParallel_np%d_run: rc %d, %d of %d steps, see "
-              "%s/log.run" % (nProcs, rc, len(rows), steps//NSUB, d))
+        res.verdict("engineParallel_np%d_run" % nProcs, False,
+                    "rc %d, %d of %d steps, see %s/log.run"
+                    % (rc, len(rows), steps//NSUB, d))
         return None
     roots = ([d] if nProcs == 1 else
              [os.path.join(d, "processor%d" % p) for p in range(nProcs)])
@@ -211,6 +217,8 @@ def main():
     ap.add_argument("--steps", type=int, default=16000)
     ap.add_argument("--np", default="2,4")
     ap.add_argument("--csv", default=None)
+    ap.add_argument("--append", action="store_true",
+                    help="add the rows to the --csv file")
     ap.add_argument("--cohesionArea", default="current",
                     choices=["current", "maximum"],
                     help="the engine's cohesion area (each contact's largest"
@@ -221,20 +229,17 @@ def main():
     global COHESION_AREA
     COHESION_AREA = a.cohesionArea
     os.makedirs(a.work, exist_ok=True)
+    global res
+    res = sgResults.Results(a.csv, append=a.append, value="%.6g",
+                            runtime="%.1f")
 
     ser = run(a.work, a.steps, 1)
     if ser is None:
         return 1
-    fails = 0
-    csv = []
 
     def check(name, value, op, limit, what, runtime):
-        nonlocal fails
-        ok = (value <= limit) if op == "<=" else (value > limit)
-        fails += 0 if ok else 1
-        print("%s %s: %.4g %s (tolerance %s %g)"
-              % ("PASS" if ok else "FAIL", name, value, what, op, limit))
-        csv.append((name, value, "%s %g" % (op, limit), runtime))
+        res.check(name, value, op, limit, runtime=runtime,
+                  text="%.4g %s (tolerance %s %g)" % (value, what, op, limit))
 
     n0 = ser["n"]
     m0 = ser["rows"][0]["mass"]
@@ -267,18 +272,17 @@ def main():
     if ctl is None:
         return 1
     cc, ck, cx = differences(ctl, False)
-    print("INFO serial with every particle moved by %g d: at the end a "
-          "contact count difference of %d, kinetic energy %.3g relative, "
-          "positions %.3g d (the growth of a round-off difference)"
-          % (SHIFT/D, cc, ck, cx))
-    csv.append((a.prefix + "_serialShifted_positionDifference", cx, "",
-                ctl["wall"]))
+    res.info(a.prefix + "_serialShifted_positionDifference", cx,
+             "serial with every particle moved by %g d: at the end a contact "
+             "count difference of %d, kinetic energy %.3g relative, positions "
+             "%.3g d" % (SHIFT/D, cc, ck, cx),
+             "the growth of a round-off difference: the scale of the end "
+             "checks", runtime=ctl["wall"])
 
     for nProcs in [int(p) for p in a.np.split(",")]:
         par = run(a.work, a.steps, nProcs)
         tag = "np%d" % nProcs
         if par is None:
-            fails += 1
             continue
         rp = par["rows"]
         dn = max(abs(r["n"] - n0) for r in rp)
@@ -316,12 +320,7 @@ def main():
         check(a.prefix + "_%s_contactsVsSerialEnd" % tag, dc, "<=",
               max(TOL_ROUNDOFF*cc, 1), "largest contact count difference to "
               "serial over the whole run", par["wall"])
-    if a.csv:
-        with open(a.csv, "w") as f:
-            f.write("quantity,value,target,unit,runtime_s\n")
-            for q, v, t, r in csv:
-                f.write("%s,%.6g,%s,-,%.1f\n" % (q, v, t, r))
-    return 1 if fails else 0
+    return res.status()
 
 
 if __name__ == "__main__":
