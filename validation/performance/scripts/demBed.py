@@ -33,9 +33,17 @@ time.
 Peak memory: VmHWM of every rank, summed (the driver reads
 /proc/self/status), over the particle count.
 
-Writes results.csv (quantity,value,target,unit,runtime_s), prints PASS/FAIL
-per target (engine/LIGGGHTS >= 1.0 on the packed phase serial, >= 0.8 per
-core on 2 ranks, engine/stock >= 20) and exits non-zero on a miss.
+Writes results.csv (quantity,value,target,unit,runtime_s, through the
+validation kit bin/sgResults.py), prints PASS/FAIL per target
+(engine/LIGGGHTS >= 1.0 on the packed phase serial, >= 0.8 per core on 2
+ranks, engine/stock >= 20) and exits non-zero on a miss.
+
+--quick (demBed/Alltest): the ratios measured side by side on short runs
+(QUICK_STEPS per segment, QUICK_STOCK_STEPS of the stock run), serial only,
+without the adaptive run, in a few seconds of CPU: engine/stock on the
+collapse (>= 20), and engine/LIGGGHTS over both short segments (the bed is
+still falling: the packed phase needs the full runs) against the packed
+phase's target (>= 1).
 """
 import argparse
 import os
@@ -50,6 +58,7 @@ sys.path.insert(0, os.path.join(os.environ.get("SPRAYGRANULE_DIR",
                                 "bin"))
 import demLog  # noqa: E402  (the driver's 'DEM t ...' lines)
 import sgLog  # noqa: E402  (the engine's sub-step and OpenFOAM's time lines)
+import sgResults  # noqa: E402  (the rows and verdict lines)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 BENCH = "/work/shared/bench/dem-bed"
@@ -59,6 +68,8 @@ DT = 4e-8
 NSUB = 200          # DEM steps per fluid step of the engine (8e-6 s)
 NSTEPS = 20000      # DEM steps per segment (engine, LIGGGHTS)
 STOCK_STEPS = 500   # DEM steps of the stock run
+QUICK_STEPS = 2000  # --quick: DEM steps per segment (the bed still falls)
+QUICK_STOCK_STEPS = 100
 NPART = 5184
 
 # Adaptive sub-steps (item 5): bounds and resolution
@@ -250,34 +261,41 @@ def main():
                                                   "demBed"))
     ap.add_argument("--csv", default=os.path.join(HERE, "..", "demBed",
                                                   "results.csv"))
+    ap.add_argument("--quick", action="store_true",
+                    help="short runs, serial, no adaptive run (Alltest)")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
+    global NSTEPS, STOCK_STEPS
+    if args.quick:
+        NSTEPS, STOCK_STEPS = QUICK_STEPS, QUICK_STOCK_STEPS
+    res = sgResults.Results(args.csv, value="%.6g", runtime="%.1f")
 
     e = run_engine(args.out)
-    a = run_engine(args.out, adaptive=True)
+    a = None if args.quick else run_engine(args.out, adaptive=True)
     s = run_stock(args.out)
     lg = run_liggghts(args.out)
     # The same on 2 ranks, in the same invocation
-    e2 = run_engine(args.out, nProcs=2)
-    s2 = run_stock(args.out, nProcs=2)
-    lg2 = run_liggghts(args.out, nProcs=2)
+    e2 = s2 = lg2 = None
+    if not args.quick:
+        e2 = run_engine(args.out, nProcs=2)
+        s2 = run_stock(args.out, nProcs=2)
+        lg2 = run_liggghts(args.out, nProcs=2)
     lgSource = "measured"
     if lg is None:
         lg = dict(README_LIGGGHTS, wall=0, collapseWall=0, packedWall=0)
         lgSource = "README figures (LIGGGHTS did not run here)"
 
-    rows = []
-    fails = 0
-    if e is None or s is None or a is None:
-        print("FAIL demBed: a run failed (engine %s, adaptive %s, stock %s)"
-              % (e is not None, a is not None, s is not None))
+    if e is None or s is None or (a is None and not args.quick):
+        res.verdict("demBed", False, "a run failed (engine %s, adaptive %s, stock %s)"
+                    % (e is not None, a is not None, s is not None))
         return 1
 
     # Packing: the bed's mass and cross-section are fixed, so its solid
     # fraction goes as 1/height and the relative change of the mean height
     # is the relative change of the packing density
-    dPacking = abs(a["zMean"][1] - e["zMean"][1])/e["zMean"][1]
-    saving = 1 - a["cpu"]/e["cpu"]
+    if a:
+        dPacking = abs(a["zMean"][1] - e["zMean"][1])/e["zMean"][1]
+        saving = 1 - a["cpu"]/e["cpu"]
 
     rEL = e["packed"]/lg["packed"]
     rES = e["collapse"]/s["collapse"]
@@ -298,63 +316,64 @@ def main():
           "%.3g / %.3g, stock %.3g, LIGGGHTS %.3g / %.3g"
           % (e["collapseWall"], e["packedWall"], s["collapseWall"],
              lg["collapseWall"], lg["packedWall"]))
-    print("  adaptive %d sub-steps instead of %d (resolution %d, %g t_R cap):"
-          " CPU %.1f s instead of %.1f s (%.0f%% saved); end: %d contacts "
-          "(fixed %d), zMean %.5g m (fixed %.5g m)"
-          % (a["nSub"], e["nSub"], ADAPTIVE["collisionResolutionSteps"],
-             ADAPTIVE["rayleighFraction"], a["cpu"], e["cpu"], 100*saving,
-             a["contacts"][1], e["contacts"][1], a["zMean"][1],
-             e["zMean"][1]))
+    if a:
+        print("  adaptive %d sub-steps instead of %d (resolution %d, %g t_R cap):"
+              " CPU %.1f s instead of %.1f s (%.0f%% saved); end: %d contacts "
+              "(fixed %d), zMean %.5g m (fixed %.5g m)"
+              % (a["nSub"], e["nSub"], ADAPTIVE["collisionResolutionSteps"],
+                 ADAPTIVE["rayleighFraction"], a["cpu"], e["cpu"], 100*saving,
+                 a["contacts"][1], e["contacts"][1], a["zMean"][1],
+                 e["zMean"][1]))
     print("  peak memory of the engine run %.3g MB, %.3g kB per particle "
           "(mostly OpenFOAM's mesh and libraries)"
           % (e["rss"]/1e6, e["rss"]/e["n"]/1e3))
 
-    rows += [
-        ("engine_collapse", e["collapse"], "", "particle-steps/s/core",
-         e["wall"]),
-        ("engine_packed", e["packed"], "", "particle-steps/s/core",
-         e["wall"]),
-        ("stock_pairCollision_collapse", s["collapse"], "",
-         "particle-steps/s/core", s["wall"]),
-        ("liggghts_collapse", lg["collapse"], "", "particle-steps/s/core",
-         lg["wall"]),
-        ("liggghts_packed", lg["packed"], "", "particle-steps/s/core",
-         lg["wall"]),
-        ("ratio_engine_liggghts_packed", rEL, ">= %g" % TARGET_LIGGGHTS, "-",
-         e["wall"] + lg["wall"]),
-        ("ratio_engine_liggghts_collapse",
-         e["collapse"]/lg["collapse"], "", "-", e["wall"] + lg["wall"]),
-        ("ratio_engine_stock_collapse", rES, ">= %g" % TARGET_STOCK, "-",
-         e["wall"] + s["wall"]),
-        ("engine_peak_memory_per_particle", e["rss"]/e["n"], "", "B",
-         e["wall"]),
-        ("engine_adaptive_cpu_saving", saving, "", "-", a["wall"]),
-        ("engine_adaptive_packing_change", dPacking,
-         "<= %g" % TOL_PACKING, "-", a["wall"]),
-    ]
-    with open(args.csv, "w") as f:
-        f.write("quantity,value,target,unit,runtime_s\n")
-        for q, v, t, u, r in rows:
-            f.write("%s,%.6g,%s,%s,%.1f\n" % (q, v, t, u, r))
+    # A figure's row, or (text given) a target's line and row
+    def out(q, v, t, u, rt, ok=None, text=None):
+        if text is None:
+            res.row(q, v, t, u, rt)
+        else:
+            res.verdict(q, ok, text, v, t, u, rt)
 
-    for ok, text in (
-        (rEL >= TARGET_LIGGGHTS,
-         "demBed engine/LIGGGHTS packed, serial: %.3g (target >= %g; "
-         "LIGGGHTS %s)" % (rEL, TARGET_LIGGGHTS, lgSource)),
-        (rES >= TARGET_STOCK,
-         "demBed engine/stock pairCollision, collapse, serial: %.3g "
-         "(target >= %g)" % (rES, TARGET_STOCK)),
-        (dPacking <= TOL_PACKING,
-         "demBed adaptive sub-steps: packing density change %.3g against "
-         "the fixed 4e-8 s step (tolerance %g), %.0f%% CPU saved"
-         % (dPacking, TOL_PACKING, 100*saving)),
-    ):
-        print("%s %s" % ("PASS" if ok else "FAIL", text))
-        fails += 0 if ok else 1
+    out("engine_collapse", e["collapse"], "", "particle-steps/s/core", e["wall"])
+    out("engine_packed", e["packed"], "", "particle-steps/s/core", e["wall"])
+    out("stock_pairCollision_collapse", s["collapse"], "", "particle-steps/s/core", s["wall"])
+    out("liggghts_collapse", lg["collapse"], "", "particle-steps/s/core", lg["wall"])
+    out("liggghts_packed", lg["packed"], "", "particle-steps/s/core", lg["wall"])
+    if args.quick:
+        # The short runs end long before the bed is packed (a few hundred
+        # contacts of the packed bed's 10000): their throughput over both
+        # segments, against the packed phase's target
+        both = lambda r: 2/(1/r["collapse"] + 1/r["packed"])
+        rEarly = both(e)/both(lg)
+        out("ratio_engine_liggghts_early", rEarly, ">= %g" % TARGET_LIGGGHTS, "-",
+            e["wall"] + lg["wall"], rEarly >= TARGET_LIGGGHTS,
+            "engine/LIGGGHTS over the first %d steps of the collapse, serial: "
+            "%.3g (target >= %g; LIGGGHTS %s)"
+            % (2*NSTEPS, rEarly, TARGET_LIGGGHTS, lgSource))
+    else:
+        out("ratio_engine_liggghts_packed", rEL, ">= %g" % TARGET_LIGGGHTS, "-",
+            e["wall"] + lg["wall"], rEL >= TARGET_LIGGGHTS,
+            "engine/LIGGGHTS packed, serial: %.3g (target >= %g; LIGGGHTS %s)"
+            % (rEL, TARGET_LIGGGHTS, lgSource))
+    out("ratio_engine_liggghts_collapse", e["collapse"]/lg["collapse"], "", "-",
+        e["wall"] + lg["wall"])
+    out("ratio_engine_stock_collapse", rES, ">= %g" % TARGET_STOCK, "-",
+        e["wall"] + s["wall"], rES >= TARGET_STOCK,
+        "engine/stock pairCollision, collapse, serial: %.3g (target >= %g)"
+        % (rES, TARGET_STOCK))
+    out("engine_peak_memory_per_particle", e["rss"]/e["n"], "", "B", e["wall"])
+    if args.quick:
+        return res.status()
+    out("engine_adaptive_cpu_saving", saving, "", "-", a["wall"])
+    out("engine_adaptive_packing_change", dPacking, "<= %g" % TOL_PACKING, "-",
+        a["wall"], dPacking <= TOL_PACKING,
+        "adaptive sub-steps: packing density change %.3g against the fixed "
+        "4e-8 s step (tolerance %g), %.0f%% CPU saved"
+        % (dPacking, TOL_PACKING, 100*saving))
 
-    # 2 ranks
     if e2 is None:
-        print("FAIL demBed engine on 2 ranks: the run failed")
+        res.verdict("engine_np2", False, "the run failed")
         return 1
     print("Reference bed on 2 ranks (per core: CPU time summed over the "
           "ranks; wall: 2 x the wall time)")
@@ -374,48 +393,30 @@ def main():
     print("  peak memory: engine serial %.3g kB per particle, 2 ranks %.3g "
           "kB per particle (VmHWM summed over the ranks)"
           % (e["rss"]/e["n"]/1e3, e2["rss"]/e2["n"]/1e3))
-    rows2 = [
-        ("engine_np2_collapse", e2["collapse"], "", "particle-steps/s/core",
-         e2["wall"]),
-        ("engine_np2_packed", e2["packed"], "", "particle-steps/s/core",
-         e2["wall"]),
-        ("engine_np2_packed_wall", e2["packedWall"], "",
-         "particle-steps/s/core", e2["wall"]),
-        ("engine_np2_peak_memory_per_particle", e2["rss"]/e2["n"], "", "B",
-         e2["wall"]),
-    ]
+    out("engine_np2_collapse", e2["collapse"], "", "particle-steps/s/core", e2["wall"])
+    out("engine_np2_packed", e2["packed"], "", "particle-steps/s/core", e2["wall"])
+    out("engine_np2_packed_wall", e2["packedWall"], "", "particle-steps/s/core", e2["wall"])
+    out("engine_np2_peak_memory_per_particle", e2["rss"]/e2["n"], "", "B", e2["wall"])
     if s2:
-        rows2 += [("stock_pairCollision_np2_collapse", s2["collapse"], "",
-                   "particle-steps/s/core", s2["wall"]),
-                  ("ratio_engine_stock_np2_collapse",
-                   e2["collapse"]/s2["collapse"], "", "-",
-                   e2["wall"] + s2["wall"])]
+        out("stock_pairCollision_np2_collapse", s2["collapse"], "",
+            "particle-steps/s/core", s2["wall"])
+        out("ratio_engine_stock_np2_collapse", e2["collapse"]/s2["collapse"], "",
+            "-", e2["wall"] + s2["wall"])
     if lg2:
         rEL2 = e2["packed"]/lg2["packed"]
         rEL2w = e2["packedWall"]/lg2["packedWall"]
-        rows2 += [("liggghts_np2_collapse", lg2["collapse"], "",
-                   "particle-steps/s/core", lg2["wall"]),
-                  ("liggghts_np2_packed", lg2["packed"], "",
-                   "particle-steps/s/core", lg2["wall"]),
-                  ("ratio_engine_liggghts_np2_packed", rEL2,
-                   ">= %g" % TARGET_LIGGGHTS_2, "-", e2["wall"] + lg2["wall"]),
-                  ("ratio_engine_liggghts_np2_packed_wall", rEL2w, "", "-",
-                   e2["wall"] + lg2["wall"]),
-                  ("ratio_engine_liggghts_np2_collapse",
-                   e2["collapse"]/lg2["collapse"], "", "-",
-                   e2["wall"] + lg2["wall"])]
-        ok = rEL2 >= TARGET_LIGGGHTS_2
-        print("%s demBed engine/LIGGGHTS packed, 2 ranks, per core: %.3g "
-              "(target >= %g; per core of wall time %.3g)"
-              % ("PASS" if ok else "FAIL", rEL2, TARGET_LIGGGHTS_2, rEL2w))
-        fails += 0 if ok else 1
+        out("liggghts_np2_collapse", lg2["collapse"], "", "particle-steps/s/core", lg2["wall"])
+        out("liggghts_np2_packed", lg2["packed"], "", "particle-steps/s/core", lg2["wall"])
+        out("ratio_engine_liggghts_np2_packed", rEL2, ">= %g" % TARGET_LIGGGHTS_2,
+            "-", e2["wall"] + lg2["wall"], rEL2 >= TARGET_LIGGGHTS_2,
+            "engine/LIGGGHTS packed, 2 ranks, per core: %.3g (target >= %g; "
+            "per core of wall time %.3g)" % (rEL2, TARGET_LIGGGHTS_2, rEL2w))
+        out("ratio_engine_liggghts_np2_packed_wall", rEL2w, "", "-", e2["wall"] + lg2["wall"])
+        out("ratio_engine_liggghts_np2_collapse", e2["collapse"]/lg2["collapse"],
+            "", "-", e2["wall"] + lg2["wall"])
     else:
-        print("FAIL demBed engine/LIGGGHTS on 2 ranks: LIGGGHTS did not run")
-        fails += 1
-    with open(args.csv, "a") as f:
-        for q, v, t, u, r in rows2:
-            f.write("%s,%.6g,%s,%s,%.1f\n" % (q, v, t, u, r))
-    return 1 if fails else 0
+        res.verdict("ratio_engine_liggghts_np2_packed", False, "LIGGGHTS did not run on 2 ranks")
+    return res.status()
 
 
 if __name__ == "__main__":

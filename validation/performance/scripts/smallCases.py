@@ -14,7 +14,8 @@ Checks, per case, on the per-fluid-step lines of the driver:
   - kinetic energy history: max |KE_engine - KE_stock| / max KE_stock
   - contact count history: the largest difference in any step
   - final mean position: |x_engine - x_stock| / d
-Prints one PASS/FAIL line per check; exits non-zero on a failure.
+Prints one PASS/FAIL line per check (and writes its row to $SG_RESULTS,
+bin/sgResults.py); exits non-zero on a failure.
 """
 import argparse
 import os
@@ -30,6 +31,10 @@ sys.path.insert(0, os.path.join(os.environ.get("SPRAYGRANULE_DIR",
                                 "bin"))
 import demLog  # noqa: E402  (the driver's 'DEM t ...' lines)
 import sgLog  # noqa: E402  (the solver's lines)
+import sgResults  # noqa: E402  (the rows and verdict lines)
+
+# Every check's line, and its row in $SG_RESULTS when set (the validation kit)
+res = sgResults.Results(os.environ.get("SG_RESULTS"), append=True)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 CASE = os.path.join(HERE, "..", "cases", "small")
@@ -194,17 +199,18 @@ def restart_check(out):
     full = parse(os.path.join(d, "log.full"))
     rest = parse(os.path.join(d, "log.restart"))
     if rc1 or rc2 or len(full) != 100 or len(rest) != 50:
-        print("FAIL restart run: rc %d/%d, %d/%d steps"
-              % (rc1, rc2, len(full), len(rest)))
+        res.verdict("restart", False, "run: rc %d/%d, %d/%d steps"
+                    % (rc1, rc2, len(full), len(rest)))
         return 1
     keMax = max(r[1] for r in full)
     dKE = max(abs(a[1] - b[1]) for a, b in zip(full[50:], rest))/keMax
     dC = max(abs(a[2] - b[2]) for a, b in zip(full[50:], rest))
     ok = dKE <= TOL_RESTART and dC == 0
-    print("%s restart: cluster restarted half-way repeats the continuous run"
-          " to %.3g of max KE (tolerance %g, write precision 17), contacts "
-          "differ by %d (tolerance 0)"
-          % ("PASS" if ok else "FAIL", dKE, TOL_RESTART, dC))
+    res.verdict("restart", ok, "cluster restarted half-way repeats the "
+                "continuous run to %.3g of max KE (tolerance %g, write precision"
+                " 17), contacts differ by %d (tolerance 0)"
+                % (dKE, TOL_RESTART, dC), value="%.3g" % dKE,
+                target="<=%g" % TOL_RESTART)
     return 0 if ok else 1
 
 
@@ -216,7 +222,7 @@ def granule_check(out):
     path re-evaluates both every sub-cycle: the KE histories agree within
     TOL_GRANULE of the largest KE."""
     tut = os.path.join(HERE, "..", "..", "..", "tutorials", "singleGranule")
-    res = {}
+    runs = {}
     for path in ("stock", "engine"):
         d = os.path.join(out, "singleGranule_" + path)
         if os.path.exists(d):
@@ -252,18 +258,20 @@ def granule_check(out):
                                 stderr=subprocess.STDOUT).returncode
         ru1 = resource.getrusage(resource.RUSAGE_CHILDREN)
         ke = sgLog.values(os.path.join(d, "log.run"), "KElinear")
-        res[path] = (rc, ke, ru1.ru_utime - ru0.ru_utime)
-    (rcS, s, cS), (rcE, e, cE) = res["stock"], res["engine"]
+        runs[path] = (rc, ke, ru1.ru_utime - ru0.ru_utime)
+    (rcS, s, cS), (rcE, e, cE) = runs["stock"], runs["engine"]
     if rcS or rcE or not s or len(s) != len(e):
-        print("FAIL singleGranule run: stock rc %d (%d steps), engine rc %d "
-              "(%d steps)" % (rcS, len(s), rcE, len(e)))
+        res.verdict("singleGranule_first_1e_4_s", False, "run: stock rc %d "
+                    "(%d steps), engine rc %d (%d steps)"
+                    % (rcS, len(s), rcE, len(e)))
         return 1
     dKE = max(abs(a - b) for a, b in zip(e, s))/max(s)
     ok = dKE <= TOL_GRANULE
-    print("%s singleGranule first 1e-4 s (%d fluid steps): KE history "
-          "engine vs stock within %.3g of max KE (tolerance %g); CPU of the "
-          "whole solver %.1f s vs %.1f s" % ("PASS" if ok else "FAIL",
-                                             len(s), dKE, TOL_GRANULE, cE, cS))
+    res.verdict("singleGranule_first_1e_4_s_%d_fluid_steps" % len(s), ok,
+                "KE history engine vs stock within %.3g of max KE (tolerance "
+                "%g); CPU of the whole solver %.1f s vs %.1f s"
+                % (dKE, TOL_GRANULE, cE, cS), value="%.3g" % dKE,
+                target="<=%g" % TOL_GRANULE)
     return 0 if ok else 1
 
 
@@ -276,14 +284,12 @@ def main():
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
 
-    fails = 0
     for name in args.cases.split(","):
         rcE, e, wE = run(name, "engine", args.out)
         rcS, s, wS = run(name, "stock", args.out)
         if rcE or rcS or not e or len(e) != len(s):
-            print("FAIL %s run: engine rc %d (%d steps), stock rc %d "
-                  "(%d steps)" % (name, rcE, len(e), rcS, len(s)))
-            fails += 1
+            res.verdict(name + "_run", False, "engine rc %d (%d steps), stock"
+                        " rc %d (%d steps)" % (rcE, len(e), rcS, len(s)))
             continue
         keMax = max(r["KE"] for r in s)
         dKE = max(abs(a["KE"] - b["KE"]) for a, b in zip(e, s))/keMax
@@ -293,62 +299,66 @@ def main():
             cE = sum(r["c"] for r in e[q:])/len(e[q:])
             cS = sum(r["c"] for r in s[q:])/len(s[q:])
             dZ = sum((a - b)**2 for a, b in zip(e[-1]["x"], s[-1]["x"]))**0.5/D
-            for ok, text in (
-                (dKE <= TOL_BED["KE"],
-                 "bed KE history: max |engine - stock| = %.3g of max KE "
-                 "(tolerance %.3g)" % (dKE, TOL_BED["KE"])),
-                (abs(cE - cS) <= TOL_BED["contacts"]*cS and cS > 0,
-                 "bed contacts, last quarter mean: engine %.1f, stock %.1f "
-                 "(tolerance %.0f%%)" % (cE, cS, 100*TOL_BED["contacts"])),
-                (dZ <= TOL_BED["position"],
-                 "bed final mean position: difference %.3g d (tolerance "
-                 "%.3g d)" % (dZ, TOL_BED["position"])),
+            dCp = 100*abs(cE - cS)/cS if cS > 0 else float("nan")
+            for q, ok, text, v, t in (
+                ("bed_KE_history", dKE <= TOL_BED["KE"],
+                 "max |engine - stock| = %.3g of max KE (tolerance %.3g)"
+                 % (dKE, TOL_BED["KE"]), "%.3g" % dKE,
+                 "<=%.3g" % TOL_BED["KE"]),
+                # the row: the relative difference in per cent
+                ("bed_contacts_last_quarter_mean",
+                 abs(cE - cS) <= TOL_BED["contacts"]*cS and cS > 0,
+                 "engine %.1f, stock %.1f, %.3g %% apart (tolerance %.0f%%)"
+                 % (cE, cS, dCp, 100*TOL_BED["contacts"]), "%.3g" % dCp,
+                 "<=%.0f" % (100*TOL_BED["contacts"])),
+                ("bed_final_mean_position", dZ <= TOL_BED["position"],
+                 "difference %.3g d (tolerance %.3g d)"
+                 % (dZ, TOL_BED["position"]), "%.3g" % dZ,
+                 "<=%.3g" % TOL_BED["position"]),
             ):
-                print("%s %s" % ("PASS" if ok else "FAIL", text))
-                fails += 0 if ok else 1
+                res.verdict(q, ok, text, value=v, target=t)
             print("     bed: %d parcels, %d fluid steps, wall time engine "
                   "%.2f s, stock %.2f s" % (e[0]["n"], len(e), wE, wS))
             continue
         cMax = max(r["c"] for r in s)
         dZ = sum((a - b)**2 for a, b in zip(e[-1]["x"], s[-1]["x"]))**0.5/D
         keDrop = e[-1]["KE"]/e[0]["KE"]
-        for ok, text in (
-            (dKE <= TOL_KE[name],
-             "%s KE history: max |engine - stock| = %.3g of max KE "
-             "(tolerance %.3g; KE end/start %.3f)"
-             % (name, dKE, TOL_KE[name], keDrop)),
-            (dC <= TOL_CONTACTS[name] and cMax > 0,
-             "%s contact count: largest difference %d, peak %d "
-             "(tolerance %d)" % (name, dC, cMax, TOL_CONTACTS[name])),
-            (dZ <= TOL_Z,
-             "%s final mean position: difference %.3g d (tolerance %.3g d)"
-             % (name, dZ, TOL_Z)),
+        for q, ok, text, v, t in (
+            ("KE_history", dKE <= TOL_KE[name],
+             "max |engine - stock| = %.3g of max KE (tolerance %.3g; KE "
+             "end/start %.3f)" % (dKE, TOL_KE[name], keDrop), "%.3g" % dKE,
+             "<=%.3g" % TOL_KE[name]),
+            ("contact_count", dC <= TOL_CONTACTS[name] and cMax > 0,
+             "largest difference %d, peak %d (tolerance %d)"
+             % (dC, cMax, TOL_CONTACTS[name]), "%d" % dC,
+             "<=%d" % TOL_CONTACTS[name]),
+            ("final_mean_position", dZ <= TOL_Z,
+             "difference %.3g d (tolerance %.3g d)" % (dZ, TOL_Z),
+             "%.3g" % dZ, "<=%.3g" % TOL_Z),
         ):
-            print("%s %s" % ("PASS" if ok else "FAIL", text))
-            fails += 0 if ok else 1
+            res.verdict(name + "_" + q, ok, text, value=v, target=t)
         print("     %s: %d fluid steps, wall time engine %.2f s, stock "
               "%.2f s" % (name, len(e), wE, wS))
     if "cluster" in args.cases.split(","):
-        fails += restart_check(args.out)
+        restart_check(args.out)
     if args.granule:
-        fails += granule_check(args.out)
+        granule_check(args.out)
 
     # The checks can fail: the cluster with a perturbed stock damping
     rcE, e, _ = run("cluster", "engine", args.out)
     rcS, s, _ = run("cluster", "stock", args.out, 1 + PERTURB_GAMMA)
     if rcE or rcS or len(e) != len(s) or not s:
-        print("FAIL sensitivity run: engine rc %d, stock rc %d" % (rcE, rcS))
-        fails += 1
+        res.verdict("sensitivity", False, "run: engine rc %d, stock rc %d"
+                    % (rcE, rcS))
     else:
         keMax = max(r["KE"] for r in s)
         dKE = max(abs(a["KE"] - b["KE"]) for a, b in zip(e, s))/keMax
         ok = dKE > TOL_KE["cluster"]
-        print("%s sensitivity: stock gamma +%g%% gives a KE difference of "
-              "%.3g of max KE, detected by the tolerance %.3g"
-              % ("PASS" if ok else "FAIL", 100*PERTURB_GAMMA, dKE,
-                 TOL_KE["cluster"]))
-        fails += 0 if ok else 1
-    return 1 if fails else 0
+        res.verdict("sensitivity", ok, "stock gamma +%g%% gives a KE "
+                    "difference of %.3g of max KE, detected by the tolerance "
+                    "%.3g" % (100*PERTURB_GAMMA, dKE, TOL_KE["cluster"]),
+                    value="%.3g" % dKE, target=">%.3g" % TOL_KE["cluster"])
+    return res.status()
 
 
 if __name__ == "__main__":
