@@ -26,6 +26,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bin"))
 import sgLog  # noqa: E402
+import sgResults  # noqa: E402  (the validation kit: rows and verdict lines)
 
 ALPHA_TOL = 1e-6      # the evaporation issue's bound on alpha
 BALANCE_TOL = 1e-6    # liquid bookkeeping |V0 - Vevap - V|/V0
@@ -236,16 +237,6 @@ def main():
             results.append(analyse(row, case))
         except Exception as e:  # a row whose case could not be read fails, with why
             results.append({"case": row, "verdict": "FAIL", "why": "analysis failed: %s" % e, "runtime_s": 0})
-    with open(out, "w") as f:
-        f.write("quantity,value,target,unit,runtime_s," + ",".join(COLS) + "\n")
-        for r in results:
-            ok = r["verdict"] in ("PASS", "STOPPED")
-            vals = []
-            for c in COLS:
-                v = r.get(c, "")
-                vals.append('"%s"' % str(v).replace('"', "'") if c == "why" else
-                            ("%.6g" % v if isinstance(v, float) else str(v)))
-            f.write("stable_%s,%d,1,-,%.1f,%s\n" % (r["case"], 1 if ok else 0, r.get("runtime_s", 0), ",".join(vals)))
     # the README's table
     with open(os.path.splitext(out)[0] + ".md", "w") as f:
         f.write("| row | verdict | N | steps | t_end [ms] | CFD dt [s] min / median / max | DEM step [s] min / max "
@@ -262,17 +253,26 @@ def main():
                         r["dtMax"], r["demStepMin"], r["demStepMax"], r["nMin"], r["nMax"], r["injected"],
                         r["alphaMin"], r["alphaMax"] - 1, r["balanceMax"], r["KEmax"], r["KEbound"], r["KEratio"],
                         r["speedMax"], r["overlapMax"], r["runtime_s"], r["why"][:400]))
+    # One line and one row per case (the validation kit), the figures in
+    # the further columns; value 1 for a row that finished or stopped with
+    # a message
+    res = sgResults.Results(out, value="%.6g", runtime="%.1f", columns=COLS)
     for r in results:
-        if r["verdict"] == "FAIL":
-            print("FAIL stable_%s: %s" % (r["case"], r["why"]))
+        ok = r["verdict"] in ("PASS", "STOPPED")
+        extra = {c: r.get(c, "") for c in COLS}
+        extra["why"] = str(extra["why"]).replace('"', "'")
+        if not ok:
+            text = r["why"]
         else:
-            print("PASS stable_%s: %s; KE %.3g of the bound %.3g J; dt %.3g..%.3g s, DEM step %.3g..%.3g s; "
-                  "%d parcels kept; alpha [%.2g, 1%+.2g]; bookkeeping %.2g (tolerances: alpha 1e-6, balance 1e-6, "
-                  "KE < bound, count and mass exact)%s" % (
-                      r["case"], "finished" if r["verdict"] == "PASS" else "stopped with a message",
-                      r["KEratio"], r["KEbound"], r["dtMin"], r["dtMax"], r["demStepMin"], r["demStepMax"],
-                      r["nMin"], r["alphaMin"], r["alphaMax"] - 1, r["balanceMax"],
-                      ("; " + r["why"][:160]) if r["verdict"] == "STOPPED" else ""))
+            text = ("%s; KE %.3g of the bound %.3g J; dt %.3g..%.3g s, DEM step %.3g..%.3g s; "
+                    "%d parcels kept; alpha [%.2g, 1%+.2g]; bookkeeping %.2g (tolerances: alpha 1e-6, balance 1e-6, "
+                    "KE < bound, count and mass exact)%s" % (
+                        "finished" if r["verdict"] == "PASS" else "stopped with a message",
+                        r["KEratio"], r["KEbound"], r["dtMin"], r["dtMax"], r["demStepMin"], r["demStepMax"],
+                        r["nMin"], r["alphaMin"], r["alphaMax"] - 1, r["balanceMax"],
+                        ("; " + r["why"][:160]) if r["verdict"] == "STOPPED" else ""))
+        res.verdict("stable_" + r["case"], ok, text, value=int(ok), target="1",
+                    runtime=float(r.get("runtime_s", 0)), **extra)
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -291,7 +291,7 @@ def main():
         fig.savefig(os.path.join(os.path.dirname(os.path.abspath(out)), "kineticEnergy.png"), dpi=110)
     except ImportError:
         pass
-    return 1 if any(r["verdict"] == "FAIL" for r in results) else 0
+    return res.status()
 
 
 if __name__ == "__main__":
