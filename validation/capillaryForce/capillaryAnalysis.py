@@ -33,6 +33,9 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bin"))
+import sgResults  # noqa: E402  (the validation kit: rows and verdict lines)
+
 R = 1e-5            # particle radius [m]
 SIGMA = 7.07e-3     # [N/m], constant/transportProperties
 MU = 0.1            # nu*rhoInf [Pa s]
@@ -225,22 +228,17 @@ def main():
                 results.append(("settle_%s_theta%g_serialParallelDiff" % (run["gradient"], run["theta"]),
                                 diff, 1e-3, "r", run["runtime"]))
 
-    status = 0
+    # One line per target, every figure a row (the validation kit)
+    res = sgResults.Results(args.csv, value="%.6g", runtime="%.3g")
     for q, v, t, u, rt in results:
         if t is None:
-            continue
-        ok = (not math.isnan(v)) and v <= t
-        status |= (not ok)
-        print("%s %s: %.4g %s (tolerance <= %g %s)" % ("PASS" if ok else "FAIL", q, v, u, t, u))
+            res.row(q, v, "", u, rt)
+        else:
+            res.check(q, v, "<=", t, unit=u, runtime=rt, target="<=%g" % t,
+                      text="%.4g %s (tolerance <= %g %s)" % (v, u, t, u))
     for fr in failed_runs:
-        print("FAIL run: %s" % fr)
-        status = 1
-
-    if args.csv:
-        with open(args.csv, "w") as f:
-            f.write("quantity,value,target,unit,runtime_s\n")
-            for q, v, t, u, rt in results:
-                f.write("%s,%.6g,%s,%s,%.3g\n" % (q, v, "" if t is None else "<=%g" % t, u, rt))
+        res.verdict("run", False, fr)
+    status = res.status()
 
     if args.plots:
         plots(runs, groups, args.plots)
