@@ -35,29 +35,28 @@ import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "bin"))
+import sgResults  # noqa: E402  (the validation kit: rows and verdict lines)
 D = 20e-6                      # particle diameter [m]
 PI = math.pi
 PHI_SC = PI / 6
 PHI_FCC = PI / (3 * math.sqrt(2))
 
-results = []                   # (quantity, value, target, unit, runtime)
-failures = []
+# The rows and lines of this run; main gives the file (the full run only)
+res = sgResults.Results(None, value="%.6g", runtime="%s")
 
 
 def check(name, value, op, limit, unit="", runtime="", note=""):
     """One target: PASS/FAIL line and a results.csv row."""
-    ok = (value == value) and (value < limit if op == "<" else value > limit)
-    line = "%s %s: %.6g %s (%s %g)%s" % (
-        "PASS" if ok else "FAIL", name, value, unit,
-        op if ok else "required " + op, limit, " " + note if note else "")
-    print(line, flush=True)
-    results.append((name, value, "%s %g" % (op, limit), unit, runtime))
-    if not ok:
-        failures.append(name)
+    ok = sgResults.passes(value, op, limit)
+    res.verdict(name, ok, "%.6g %s (%s %g)%s" % (
+        value, unit, op if ok else "required " + op, limit,
+        " " + note if note else ""), value=value,
+        target="%s %g" % (op, limit), unit=unit, runtime=runtime)
 
 
 def report(name, value, unit="", runtime=""):
-    results.append((name, value, "", unit, runtime))
+    res.row(name, value, "", unit, runtime)
 
 
 def run(cmd, cwd, log):
@@ -515,21 +514,15 @@ def bad_input(work, cloud):
                  os.path.join(case, "constant", "over"))
 
 
-def write_results():
-    with open(os.path.join(HERE, "results.csv"), "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["quantity", "value", "target", "unit", "runtime_s"])
-        for q, v, t, u, rt in results:
-            w.writerow([q, "%.6g" % v if isinstance(v, float) else v,
-                        t, u, rt])
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--work", default=os.path.join(HERE, "run"))
     a = ap.parse_args()
     os.makedirs(a.work, exist_ok=True)
+    global res
+    res = sgResults.Results(None if a.quick else os.path.join(HERE, "results.csv"),
+                            value="%.6g", runtime="%s")
     t0 = time.time()
     sections = [
         ("1. Lattice balls", lambda: lattice_balls(a.work, a.quick)),
@@ -554,11 +547,9 @@ def main():
             state["tpDense"] = value
         if title.startswith("5."):
             state["cloud"] = value
-    if not a.quick:
-        write_results()
     print("%d checks, %d failed, %.0f s" % (
-        sum(1 for r in results if r[2]), len(failures), time.time() - t0))
-    return 1 if failures else 0
+        sum(1 for r in res.rows if r[2]), res.failed, time.time() - t0))
+    return res.status()
 
 
 if __name__ == "__main__":
