@@ -25,6 +25,10 @@ import time
 import reference as ref
 import makeCase
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                '..', '..', '..', 'bin'))
+import sgResults  # noqa: E402  (the validation kit: rows and verdict lines)
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 # Particle and material set (Table 1 density; soft modulus, paper-notes.md)
@@ -400,34 +404,40 @@ def bad_input(work):
 # --------------------------------------------------------------------------
 
 class Report:
+    """The run's rows and lines, through the validation kit
+    (bin/sgResults.py): DIR/results.csv, one line per check"""
+
     def __init__(self, out):
-        self.out = out
-        self.rows = []
-        self.failed = 0
+        self.res = sgResults.Results(os.path.join(out, 'results.csv'),
+                                     value='%.10g', target='%.10g',
+                                     runtime='%.3f')
+
+    @property
+    def failed(self):
+        return self.res.failed
 
     def check(self, name, value, target, tol, unit, runtime, rel=True,
               what=''):
+        """value against a reference target within tol (relative or
+        absolute); the row's target is the reference"""
         err = abs(value - target) / abs(target) if rel else abs(value - target)
         ok = err <= tol
-        self.failed += 0 if ok else 1
-        self.rows.append((name, value, target, unit, runtime))
         tol_s = ('%g%%' % (100 * tol)) if rel else ('%g %s' % (tol, unit))
-        print('%s %s: %.6g %s against %.6g (error %s, tolerance %s)%s'
-              % ('PASS' if ok else 'FAIL', name, value, unit, target,
-                 ('%.3g%%' % (100 * err)) if rel else '%.3g' % err, tol_s,
-                 (' ' + what) if what else ''))
-        return ok
+        return self.res.verdict(
+            name, ok, '%.6g %s against %.6g (error %s, tolerance %s)%s'
+            % (value, unit, target,
+               ('%.3g%%' % (100 * err)) if rel else '%.3g' % err, tol_s,
+               (' ' + what) if what else ''),
+            value=value, target=target, unit=unit, runtime=float(runtime))
+
+    def verdict(self, name, ok, text):
+        """A check that is not one number against a reference (row 1/0)"""
+        return self.res.verdict(name, ok, text, value=int(ok), target='>0.5',
+                                unit='pass')
 
     def record(self, name, value, target, unit, runtime):
-        self.rows.append((name, value, target, unit, runtime))
-
-    def write(self):
-        with open(os.path.join(self.out, 'results.csv'), 'w') as f:
-            f.write('quantity,value,target,unit,runtime_s\n')
-            for r in self.rows:
-                f.write('%s,%.10g,%s,%s,%.3f\n'
-                        % (r[0], r[1], '' if r[2] is None else '%.10g' % r[2],
-                           r[3], r[4]))
+        """A figure without a verdict"""
+        self.res.row(name, value, target, unit, float(runtime))
 
 
 def plots(out, sweep, damped, blend, roll):
@@ -592,10 +602,8 @@ def verification(a, work, rep, out, engine):
     if len(damped) > 1:
         mono = all(damped[i + 1]['e'] < damped[i]['e']
                    for i in range(len(damped) - 1))
-        print('%s %sdamped e falls with impact speed: %s'
-              % ('PASS' if mono else 'FAIL', pre,
-                 ', '.join('%.4f' % d['e'] for d in damped)))
-        rep.failed += 0 if mono else 1
+        rep.verdict(pre + 'damped e falls with impact speed', mono,
+                    ', '.join('%.4f' % d['e'] for d in damped))
 
     # 3. Cohesive pair at rest (dry, alpha = 0), and the pull-off force
     wet, dry = 20e3, 150e3
@@ -652,9 +660,7 @@ def verification(a, work, rep, out, engine):
                     % (nSer, N0, nPar, N0, dev))
         except RuntimeError as e:
             ok, text = False, str(e)
-        print('%s parallel agglomerate start: %s'
-              % ('PASS' if ok else 'FAIL', text))
-        rep.failed += 0 if ok else 1
+        rep.verdict('parallel agglomerate start', ok, text)
     if not a.quick:
         ser, nSer, tSer, n0, _ = agglomerate(work, 1)
         par, nPar, tPar, _, _ = agglomerate(work, 2)
@@ -662,13 +668,11 @@ def verification(a, work, rep, out, engine):
         dev = max(sep(ser[m], par[m]) for m in ser if m in par) / 1e-5
         N0 = len(n0)
         ok = nSer == N0 and nPar == N0 and len(par) == N0 and dev < 1e-6
-        print('%s %sparallel agglomerate: %d/%d particles serial, %d/%d on 2 '
-              'processors, largest position difference %.3g d (tolerance '
-              '1e-6 d; particles moved up to %.3g d), run time %.2f s serial,'
-              ' %.2f s on 2'
-              % ('PASS' if ok else 'FAIL', pre, nSer, N0, nPar, N0, dev, moved,
-                 tSer, tPar))
-        rep.failed += 0 if ok else 1
+        rep.verdict(pre + 'parallel agglomerate',
+                    ok, '%d/%d particles serial, %d/%d on 2 processors, '
+                    'largest position difference %.3g d (tolerance 1e-6 d; '
+                    'particles moved up to %.3g d), run time %.2f s serial, '
+                    '%.2f s on 2' % (nSer, N0, nPar, N0, dev, moved, tSer, tPar))
         rep.record(pre.replace(' ', '_') + 'agglomerate_particles_np2', nPar, N0, '-', tPar)
         rep.record(pre.replace(' ', '_') + 'agglomerate_maxDisplacement', moved, None, 'd', tSer)
 
@@ -715,16 +719,25 @@ def main():
     os.makedirs(work)
     rep = Report(out)
 
-    sweep, damped, blend, roll = verification(a, work, rep, out, False)
-    if a.model in ('both', 'engine'):
-        verification(a, work, rep, out, True)
+    # A case that fails to run is a FAIL line, not a traceback (the rest of
+    # that model's cases is then left out)
+    sweep, damped, blend, roll = [], [], [], None
+    for engine in (False, True) if a.model in ('both', 'engine') else (False,):
+        try:
+            got = verification(a, work, rep, out, engine)
+        except RuntimeError as e:
+            rep.verdict('engine cases' if engine else 'cases', False, str(e))
+            continue
+        if not engine:
+            sweep, damped, blend, roll = got
 
     # Bad input: a FatalIOError naming the keyword and the file, or a warning
-    for name, ok, detail in bad_input(work):
-        print('%s bad input %s: %s' % ('PASS' if ok else 'FAIL', name, detail))
-        rep.failed += 0 if ok else 1
+    try:
+        for name, ok, detail in bad_input(work):
+            rep.verdict('bad input ' + name, ok, detail)
+    except RuntimeError as e:
+        rep.verdict('bad input', False, str(e))
 
-    rep.write()
     plots(out, sweep if len(sweep) > 1 else None,
           damped if len(damped) > 1 else None,
           blend if len(blend) > 1 else None, roll)
