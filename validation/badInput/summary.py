@@ -13,8 +13,12 @@ when any count is not 0.
 import argparse
 import collections
 import csv
+import os
 import re
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bin"))
+import sgResults  # noqa: E402  (the validation kit: rows and verdict lines)
 
 ABBREV = {"fatalNamed": "F", "accepted": "ok"}
 KIND_ORDER = ["missing", "zero", "negative", "nan", "word", "large", "fraction",
@@ -47,29 +51,24 @@ def main():
         ("wronglyAccepted", wrongAcc, "ran on although the table says the value is invalid (silent default)"),
         ("wronglyRejected", wrongRej, "FatalError for a value the table says is valid"),
     ]
-    status = 0
+    # The rows and lines through the validation kit: the counts first, one
+    # line per kind of wrong ending, a row per variant (outcome as its unit)
+    res = sgResults.Results(a.results, runtime="%.0f")
+    res.info("variantsTried", n, "%d variants of %d keywords: %d FatalError naming keyword and file, "
+             "%d accepted as valid; %d s" % (n, len(keywords), out["fatalNamed"], out["accepted"], a.runtime),
+             "the fuzz's size", unit="count", runtime=a.runtime)
+    res.row("keywordsCovered", len(keywords), "", "count", "")
+    res.row("endedFatalNamed", out["fatalNamed"], "", "count", "")
+    res.row("endedAcceptedValid", out["accepted"] - wrongAcc, "", "count", "")
     for name, v, what in checks:
-        ok = v == 0
-        status |= not ok
-        print("%s %s: %d of %d variants %s (required 0)" % ("PASS" if ok else "FAIL", name, v, n, what))
-    print("INFO badInput: %d variants of %d keywords: %d FatalError naming keyword and file, "
-          "%d accepted as valid; %d s" % (n, len(keywords), out["fatalNamed"], out["accepted"], a.runtime))
+        res.check(name, v, "==", 0, target=0, unit="count", runtime="",
+                  text="%d of %d variants %s (required 0)" % (v, n, what))
     for r in rows:
         if r["ok"] != "1":
             print("    not as expected: %s: %s (expected %s) %s" % (r["variant"], r["outcome"], r["expected"], r["detail"][:160]))
-
-    if a.results:
-        with open(a.results, "w", newline="") as f:
-            w = csv.writer(f)
-            w.writerow(["quantity", "value", "target", "unit", "runtime_s"])
-            w.writerow(["variantsTried", n, "", "count", "%.0f" % a.runtime])
-            w.writerow(["keywordsCovered", len(keywords), "", "count", ""])
-            w.writerow(["endedFatalNamed", out["fatalNamed"], "", "count", ""])
-            w.writerow(["endedAcceptedValid", out["accepted"] - wrongAcc, "", "count", ""])
-            for name, v, _ in checks:
-                w.writerow([name, v, 0, "count", ""])
-            for r in rows:
-                w.writerow([r["variant"], r["ok"], "", r["outcome"], r["runtime_s"]])
+    for r in rows:
+        res.row(r["variant"], r["ok"], "", r["outcome"], r["runtime_s"])
+    status = res.status()
 
     if a.png:
         import matplotlib
