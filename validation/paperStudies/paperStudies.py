@@ -24,6 +24,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../bin"))
 import sgLog  # noqa: E402
+import sgResults  # noqa: E402  (the validation kit: rows and verdict lines)
 
 SIGMA0 = 7.07e-3
 # Targets (README, "Targets"): the paper's qualitative findings
@@ -137,7 +138,7 @@ def main():
     gs.sort(key=lambda g: (g["omegaO"], g["sigmaFactor"], g["ratio"], g["seed"]))
     main_gs = [g for g in gs if g["seed"] == 1]
     if not gs:
-        print("FAIL paperStudies: no granule in %s" % work)
+        sgResults.Results(None).verdict("paperStudies", False, "no granule in %s" % work)
         return 1
 
     # --- per-granule table
@@ -149,26 +150,26 @@ def main():
         for g in gs:
             f.write(",".join(("%.6g" % g[k]) if isinstance(g[k], float) else str(g[k]) for k in cols) + "\n")
 
-    rows, status = [], 0   # (quantity, value, target, op, unit, runtime)
+    # every row and line through the validation kit
+    res = sgResults.Results("results.csv", value="%.6g", target="%.10g", runtime="%.1f")
 
-    def target(q, v, t, op, unit, rt, info=False, invalid=""):
-        """A PASS/FAIL line and a row with its target; info: an INFO line
-        and a row without a target (a check that is not robust here);
-        invalid: why the value cannot count (then FAIL whatever it is)"""
-        nonlocal status
-        rows.append((q, v, "" if info else t, unit, rt))
-        ok = (not math.isnan(v)) and (v < t if op == "<" else v > t) and not invalid
-        verdict = ("PASS" if ok else "FAIL") if not info else "INFO"
-        print("%s %s: %.4g %s (target %s %g)%s" % (verdict, q, v, unit, op, t,
-                                                    ", not valid: " + invalid if invalid else ""))
-        status |= (not ok) and not info
+    def target(q, v, t, op, unit, rt, info="", invalid=""):
+        """A PASS/FAIL line and a row with its target; info (its reason): an
+        INFO line and a row without a target (a check that is not robust
+        here); invalid: why the value cannot count (then FAIL whatever it is)"""
+        text = "%.4g %s (target %s %g)%s" % (v, unit, op, t, ", not valid: " + invalid if invalid else "")
+        if info:
+            res.info(q, v, text, info, unit, rt)
+        else:
+            ok = sgResults.passes(v, op, t) and not invalid
+            res.verdict(q, ok, text, v, t, unit, rt)
 
     for g in gs:
         for q, k, u in (("packing", "packing", "-"), ("packingCluster", "packingCluster", "-"),
                         ("packingPeak", "packingPeak", "-"),
                         ("shellThickness", "shellThickness", "m"), ("coreRadius", "coreRadius", "m"),
                         ("outerRadius", "outerRadius", "m")):
-            rows.append(("%s_%s" % (q, g["name"]), g[k], "", u, g["runtime"]))
+            res.row("%s_%s" % (q, g["name"]), g[k], "", u, g["runtime"])
 
     rt = lambda gg: sum(g["runtime"] for g in gg)
 
@@ -203,8 +204,9 @@ def main():
             if len(gg) >= 2:
                 a, b, r2 = linfit([g["ratio"] for g in gg], [g[key] for g in gg])
                 target("slopePackingVsRatio_wo%g%s" % (wo / 1e3, sfx), a, 0, "<", "per unit ratio", rt(gg),
-                       info=info or quick)
-                rows.append(("slopePackingVsRatio_wo%g_R2%s" % (wo / 1e3, sfx), r2, "", "-", rt(gg)))
+                       info=info or ("not robust on granules this small (README, Quick test)"
+                                     if quick else ""))
+                res.row("slopePackingVsRatio_wo%g_R2%s" % (wo / 1e3, sfx), r2, "", "-", rt(gg))
         if quick:
             return None
         if len(omegaOs) >= 2:
@@ -227,10 +229,10 @@ def main():
             if len(gg) >= 2:
                 ph = [g[key] for g in gg]
                 spreads[sf] = (max(ph) - min(ph), (max(ph) - min(ph)) / (sum(ph) / len(ph)), rt(gg))
-                rows.append(("spreadAcrossRatios_s%g%s" % (sf, sfx), spreads[sf][0], "", "packing density",
-                             spreads[sf][2]))
-                rows.append(("spreadAcrossRatiosRelative_s%g%s" % (sf, sfx), spreads[sf][1], "", "-",
-                             spreads[sf][2]))
+                res.row("spreadAcrossRatios_s%g%s" % (sf, sfx), spreads[sf][0], "", "packing density",
+                             spreads[sf][2])
+                res.row("spreadAcrossRatiosRelative_s%g%s" % (sf, sfx), spreads[sf][1], "", "-",
+                             spreads[sf][2])
         if 1.0 in spreads and 10.0 in spreads:
             # a granule spread over the box has a tiny density whatever its
             # cohesion: a small spread among such granules is no finding
@@ -247,21 +249,23 @@ def main():
         if len(pos) < 3:
             return None
         a, b, r2 = linfit([math.log(g[xk]) for g in pos], [g[key] for g in pos])
-        rows.append(("logFit_a%s" % sfx, a, "", "per e-fold", rt(main_gs)))
-        rows.append(("logFit_b%s" % sfx, b, "", "-", rt(main_gs)))
-        rows.append(("logFit_nPoints%s" % sfx, len(pos), "", "granules with omega_i > 0", rt(main_gs)))
+        res.row("logFit_a%s" % sfx, a, "", "per e-fold", rt(main_gs))
+        res.row("logFit_b%s" % sfx, b, "", "-", rt(main_gs))
+        res.row("logFit_nPoints%s" % sfx, len(pos), "", "granules with omega_i > 0", rt(main_gs))
         target("logFitSlope_a%s" % sfx, a, 0, "<", "per e-fold", rt(main_gs), info=info)
         target("logFitR2%s" % sfx, r2, R2_MIN, ">", "(paper 0.91)", rt(main_gs), info=info)
-        rows.append(("logFitR2_minus_paper0.91%s" % sfx, r2 - 0.91, "", "-", rt(main_gs)))
+        res.row("logFitR2_minus_paper0.91%s" % sfx, r2 - 0.91, "", "-", rt(main_gs))
         # sensitivity: l = the initial drop diameter instead of the granule's
         a2, b2, r22 = linfit([math.log(g["omegaI"] * g["dropDiameter"] / g["sigma"]) for g in pos],
                              [g[key] for g in pos])
-        rows.append(("logFitR2_lDrop%s" % sfx, r22, "", "-", rt(main_gs)))
+        res.row("logFitR2_lDrop%s" % sfx, r22, "", "-", rt(main_gs))
         return (a, b, r2)
 
-    fit = trends("packing", False)
-    fitPeak = trends("packingPeak", True)
-    trends("packingCluster", True)
+    fit = trends("packing", "")
+    fitPeak = trends("packingPeak", "the densest state while drying: reported, the paper's "
+                     "targets are on the dry granule")
+    trends("packingCluster", "the dry granule's largest cluster: reported, the paper's "
+           "targets are on the hull of all particles")
     # run-to-run scatter: a granule packed from another seed against seed 1
     for g in gs:
         if g["seed"] == 1:
@@ -269,19 +273,16 @@ def main():
         for m in main_gs:
             if m["name"] == g["name"].rsplit("_seed", 1)[0]:
                 for key, sfx in (("packing", ""), ("packingPeak", "_peak")):
-                    rows.append(("seedScatter_%s%s" % (g["name"], sfx), abs(g[key] - m[key]), "",
-                                 "|packing(seed %d) - packing(seed 1)|" % g["seed"], g["runtime"] + m["runtime"]))
-                    print("INFO seedScatter_%s%s: %.4g (seed %d %.4g, seed 1 %.4g)"
-                          % (g["name"], sfx, abs(g[key] - m[key]), g["seed"], g[key], m[key]))
-    rows.append(("totalRuntime", rt(gs), "", "s (wall, sum over granules)", rt(gs)))
+                    d = abs(g[key] - m[key])
+                    res.info("seedScatter_%s%s" % (g["name"], sfx), d,
+                             "%.4g (seed %d %.4g, seed 1 %.4g)" % (d, g["seed"], g[key], m[key]),
+                             "the run-to-run scatter of one granule: the scale of the trends",
+                             "|packing(seed %d) - packing(seed 1)|" % g["seed"], g["runtime"] + m["runtime"])
+    res.row("totalRuntime", rt(gs), "", "s (wall, sum over granules)", rt(gs))
 
-    with open("results.csv", "w") as f:
-        f.write("quantity,value,target,unit,runtime_s\n")
-        for q, v, t, u, r in rows:
-            f.write("%s,%.6g,%s,%s,%.1f\n" % (q, v, "" if t == "" else "%.10g" % t, u, r))
 
     plots(main_gs, omegaOs, ratios, sfs, fit, fitPeak)
-    return status
+    return res.status()
 
 
 def plots(gs, omegaOs, ratios, sfs, fit, fitPeak):
