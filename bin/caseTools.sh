@@ -24,20 +24,114 @@ sgMeshDrop() {
         && setAlphaField > log.setAlphaField 2>&1)
 }
 
-# sgCheck NAME VALUE OP LIMIT [UNIT]: prints one PASS/FAIL line; OP is < or >
-# Returns 1 on FAIL (a NaN fails).
-sgCheck() {
-    local ok
-    ok=$(python3 -c "
-import math,sys
-v=float('$2'); l=float('$4')
-print(1 if (not math.isnan(v)) and ((v<l) if '$3'=='<' else (v>l)) else 0)" 2>/dev/null)
-    if [ "$ok" = 1 ]; then
-        echo "PASS $1: $2 $5 ($3 $4)"
+# sgGranuleCase CASE [OPTION ...]: the 200 um test granule of the
+# validation folders: tutorials/singleGranule shrunk to a drop of radius
+# 100 um at the centre of a 0.4 mm box of 12^3 cells (the tutorial's 33 um
+# cells), meshed, alpha set (sgMeshDrop) and packed by granulePack (20 um
+# particles at 30 vol%, seed 1). Options (edits in the order given, after
+# the shrink and before the mesh):
+#   -set FILE ENTRY VALUE   a dictionary entry (sgSet)
+#   -edit "FUNCTION [ARG ...]"   FUNCTION ARG ... CASE: edits sgSet can not
+#                           make (patches, copied dictionaries)
+#   -box L N R              box edge [m], cells per direction and the
+#                           granule's radius [m] (drop and packing, at the
+#                           box's centre; paperStudies' other sizes)
+#   -drop R | plane         the liquid only: a drop of radius R [m] (1: the
+#                           box full of liquid), or liquid below the box's
+#                           mid-plane (flat surfaces); the packing stays
+#   -pack "OPTIONS"         granulePack's options other than radius, centre
+#                           and seed (default: -diameter 20e-6 -fraction 0.3)
+#   -seed S                 granulePack's seed
+#   -tutorial NAME          another tutorial, shrunk alike
+#   -noPack                 mesh and drop only (evaporatingDrop: no cloud)
+# Returns non-zero when the mesh, the drop or the packing fails (their
+# logs are in the case).
+sgGranuleCase() {
+    local c="$1"; shift
+    local tut=singleGranule L=0.4e-3 N=12 R=100e-6 centre="(2e-4 2e-4 2e-4)" drop=
+    local pack="-diameter 20e-6 -fraction 0.3" seed=1 doPack=1 plane=0
+    local edits=() sets=()
+    # the options first: the edits apply after the shrink
+    while [ $# -gt 0 ]; do
+        case "$1" in
+            -set) sets+=("$2" "$3" "$4"); edits+=(set); shift 4 ;;
+            -edit) sets+=("$2"); edits+=(edit); shift 2 ;;
+            -box) L="$2"; N="$3"; R="$4"
+                  centre=$(awk "BEGIN{h = $2/2; print \"(\" h \" \" h \" \" h \")\"}")
+                  shift 4 ;;
+            -drop) if [ "$2" = plane ]; then plane=1; else drop="$2"; fi; shift 2 ;;
+            -pack) pack="$2"; shift 2 ;;
+            -seed) seed="$2"; shift 2 ;;
+            -tutorial) tut="$2"; shift 2 ;;
+            -noPack) doPack=0; shift ;;
+            *) echo "sgGranuleCase: unknown option $1" >&2; return 1 ;;
+        esac
+    done
+    sgCopyCase "$SPRAYGRANULE_DIR/tutorials/$tut" "$c"
+    sed -i "s/^scale .*/scale   $L;/; s/^N .*/N       $N;/" "$c/system/blockMeshDict"
+    if [ "$plane" = 1 ]; then
+        sgSet "$c" system/setAlphaFieldDict type plane
+        sgSet "$c" system/setAlphaFieldDict direction "(0 0 1)"
     else
-        echo "FAIL $1: $2 $5 (required $3 $4)"
-        return 1
+        sgSet "$c" system/setAlphaFieldDict radius "${drop:-$R}"
     fi
+    sgSet "$c" system/setAlphaFieldDict origin "$centre"
+    local i=0 k
+    for k in "${edits[@]}"; do
+        if [ "$k" = set ]; then
+            sgSet "$c" "${sets[$i]}" "${sets[$((i + 1))]}" "${sets[$((i + 2))]}"; i=$((i + 3))
+        else
+            ${sets[$i]} "$c" || return 1; i=$((i + 1))
+        fi
+    done
+    sgMeshDrop "$c" || return 1
+    [ "$doPack" = 1 ] || return 0
+    (cd "$c" && granulePack -radius "$R" -centre "$centre" -seed "$seed" $pack \
+        > log.granulePack 2>&1)
+}
+
+# sgPackingDensity [-cluster] [LOG]: the packing density of the last time a
+# granuleAnalysis log (or its output on stdin) reports: of the hull of all
+# particles, or (-cluster) of the largest cluster of touching particles
+sgPackingDensity() {
+    local pat='s/.*: N [0-9]*, packing density \([0-9.eE+-]*\).*/\1/p'
+    if [ "$1" = -cluster ]; then
+        pat='s/.*largest cluster of touching particles.*packing density \([0-9.eE+-]*\).*/\1/p'
+        shift
+    fi
+    sed -n "$pat" "$@" | tail -1
+}
+
+# Verdict lines and result rows: bin/sgResults.py, the same code as the
+# Python scripts use. Each prints its line; with SG_RESULTS set (a
+# results.csv) it also appends its row (runtime_s: SG_RUNTIME). Options
+# come before the arguments.
+
+# sgCheck [-target T] [-unit U] [-runtime R] NAME VALUE OP LIMIT [WHAT]:
+# PASS/FAIL line 'NAME: VALUE WHAT (OP LIMIT)'; OP is <, <=, >, >= or ==; a
+# NaN fails. Row target: OP LIMIT ('<0.021'). Returns 1 on FAIL.
+sgCheck() {
+    python3 "$SPRAYGRANULE_DIR/bin/sgResults.py" check "$@"
+}
+
+# sgVerdict [-value V] [-target T] [-unit U] [-runtime R] NAME OK TEXT: a
+# PASS (OK 1) or FAIL (OK 0) line 'NAME: TEXT' for a check that is not one
+# number against a limit; row value 1/0, target >0.5, unit pass unless
+# given. Returns 1 on FAIL.
+sgVerdict() {
+    python3 "$SPRAYGRANULE_DIR/bin/sgResults.py" verdict "$@"
+}
+
+# sgInfo [-unit U] [-runtime R] NAME VALUE TEXT [REASON]: an INFO line
+# 'NAME: TEXT (REASON)' (a figure without a target: say why) and its row
+sgInfo() {
+    python3 "$SPRAYGRANULE_DIR/bin/sgResults.py" info "$@"
+}
+
+# sgRow [-unit U] NAME VALUE [TARGET [UNIT [RUNTIME]]]: a row without a line
+# (a figure reported next to the checks)
+sgRow() {
+    python3 "$SPRAYGRANULE_DIR/bin/sgResults.py" row "$@"
 }
 
 # sgExpectFatal NAME LOG PATTERN...: the run must end with a FOAM FATAL (IO)
@@ -45,16 +139,16 @@ print(1 if (not math.isnan(v)) and ((v<l) if '$3'=='<' else (v>l)) else 0)" 2>/d
 sgExpectFatal() {
     local name="$1" log="$2"; shift 2
     if ! grep -q "FOAM FATAL" "$log"; then
-        echo "FAIL $name: no FOAM FATAL ERROR (see $log)"; return 1
+        sgVerdict "$name" 0 "no FOAM FATAL ERROR (see $log)"; return 1
     fi
     if grep -qE "Segmentation fault|sigSegv::sigHandler|sigFpe::sigHandler|core dumped" "$log"; then
-        echo "FAIL $name: crashed (see $log)"; return 1
+        sgVerdict "$name" 0 "crashed (see $log)"; return 1
     fi
     local p
     for p in "$@"; do
         if ! grep -qF -- "$p" "$log"; then
-            echo "FAIL $name: the error does not name '$p' (see $log)"; return 1
+            sgVerdict "$name" 0 "the error does not name '$p' (see $log)"; return 1
         fi
     done
-    echo "PASS $name: FatalError naming $*"
+    sgVerdict "$name" 1 "FatalError naming $*"
 }
