@@ -76,6 +76,11 @@ struct contactGeometry
     //- Effective radius r_i r_j/(r_i + r_j) [m]
     scalar rBar;
 
+    //- sqrt(rBar) and sqrt(h) (0 without overlap): every law of the
+    //  contact takes its roots from here, so a contact costs two [m^1/2]
+    scalar sqrtRBar;
+    scalar sqrtH;
+
     //- Area of the intersection circle (eq. 9) [m^2]
     scalar area;
 
@@ -149,8 +154,48 @@ struct contactForce
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
-//- Contact geometry of two spheres from their centres, radii, velocities and
-//  angular velocities. The caller checks h > 0 before using the laws.
+//- Contact geometry of two spheres from the vector between their centres
+//  x_i - x_j and its squared length, their radii, velocities and angular
+//  velocities. The caller checks h > 0 before using the laws.
+inline contactGeometry makeContactGeometry
+(
+    const vector& xIJ,
+    const scalar dIJ2,
+    const scalar rI,
+    const scalar rJ,
+    const vector& vI,
+    const vector& vJ,
+    const vector& omegaI,
+    const vector& omegaJ
+)
+{
+    contactGeometry g;
+
+    g.d = std::sqrt(dIJ2);
+
+    // VSMALL keeps coincident centres finite; such a pair has no defined
+    // normal and the resulting force direction is arbitrary but bounded
+    const scalar invD = 1/(g.d + VSMALL);
+    g.n = invD*xIJ;
+    g.rI = rI;
+    g.rJ = rJ;
+    g.h = rI + rJ - g.d;
+    g.rBar = rI*rJ/(rI + rJ);
+
+    // Contact point seen from i is x_i - r_i n, from j is x_j + r_j n, so
+    // the surface velocities differ by (v_i - v_j) - (r_i w_i + r_j w_j) x n.
+    // Written as one sum so that swapping i and j gives exactly -vRel: the
+    // pair model relies on that for referred (other-processor) particles.
+    g.vRel = (vI - vJ) - ((rI*omegaI + rJ*omegaJ) ^ g.n);
+    g.area = intersectionArea(rI, rJ, g.d, invD);
+    g.sqrtRBar = std::sqrt(g.rBar);
+    g.sqrtH = (g.h > 0 ? std::sqrt(g.h) : 0);
+
+    return g;
+}
+
+
+//- The same from the two centres
 inline contactGeometry makeContactGeometry
 (
     const vector& xI,
@@ -163,27 +208,11 @@ inline contactGeometry makeContactGeometry
     const vector& omegaJ
 )
 {
-    contactGeometry g;
-
     const vector xIJ(xI - xJ);
-    g.d = mag(xIJ);
-
-    // VSMALL keeps coincident centres finite; such a pair has no defined
-    // normal and the resulting force direction is arbitrary but bounded
-    g.n = xIJ/(g.d + VSMALL);
-    g.rI = rI;
-    g.rJ = rJ;
-    g.h = rI + rJ - g.d;
-    g.rBar = rI*rJ/(rI + rJ);
-
-    // Contact point seen from i is x_i - r_i n, from j is x_j + r_j n, so
-    // the surface velocities differ by (v_i - v_j) - (r_i w_i + r_j w_j) x n.
-    // Written as one sum so that swapping i and j gives exactly -vRel: the
-    // pair model relies on that for referred (other-processor) particles.
-    g.vRel = (vI - vJ) - ((rI*omegaI + rJ*omegaJ) ^ g.n);
-    g.area = intersectionArea(rI, rJ, g.d);
-
-    return g;
+    return makeContactGeometry
+    (
+        xIJ, magSqr(xIJ), rI, rJ, vI, vJ, omegaI, omegaJ
+    );
 }
 
 
@@ -210,6 +239,8 @@ inline contactGeometry makeWallContactGeometry
     g.rBar = rI;
     g.vRel = (vI - Uwall) - ((rI*omegaI) ^ g.n);
     g.area = wallIntersectionArea(rI, g.d);
+    g.sqrtRBar = std::sqrt(g.rBar);
+    g.sqrtH = (g.h > 0 ? std::sqrt(g.h) : 0);
 
     return g;
 }

@@ -78,8 +78,10 @@ inline contactForce contactLaw
     }
 
     // 1. Normal
-    f.Fe = hertzForce(g, p.Ebar);
-    f.Fv = dampingForce(g, p.gamma);
+    const scalar FeMag = hertzForceMag(g, p.Ebar);
+    const scalar FvMag = dampingForceMag(g, p.gamma);
+    f.Fe = FeMag*g.n;
+    f.Fv = FvMag*g.n;
 
     // 2. Cohesion, on the present area or on the largest one
     if (p.cohesionAreaMaximum)
@@ -98,7 +100,7 @@ inline contactForce contactLaw
         g,
         p.kappa,
         p.mu,
-        mag(f.Fe + f.Fv),
+        mag(FeMag + FvMag),
         dt,
         xi,
         f.sliding

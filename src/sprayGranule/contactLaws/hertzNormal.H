@@ -61,10 +61,17 @@ inline scalar hertzForceMag
 }
 
 
+//- The same from a contact's geometry, with its roots [N]
+inline scalar hertzForceMag(const contactGeometry& g, const scalar Ebar)
+{
+    return (2.0/3.0)*Ebar*g.sqrtRBar*g.h*g.sqrtH;
+}
+
+
 //- Hertz elastic force on i, eq. 7 [N]
 inline vector hertzForce(const contactGeometry& g, const scalar Ebar)
 {
-    return hertzForceMag(Ebar, g.rBar, g.h)*g.n;
+    return hertzForceMag(g, Ebar)*g.n;
 }
 
 

@@ -63,6 +63,30 @@ inline scalar intersectionArea
 }
 
 
+//- The same with 1/d known (the contact geometry has it) [m^2]
+inline scalar intersectionArea
+(
+    const scalar rI,
+    const scalar rJ,
+    const scalar d,
+    const scalar invD
+)
+{
+    const scalar f1 = rI + rJ - d;
+    const scalar f2 = d + rI - rJ;
+    const scalar f3 = d - rI + rJ;
+
+    if (f1 <= 0 || f2 <= 0 || f3 <= 0)
+    {
+        return 0;
+    }
+
+    return
+        (0.25*constant::mathematical::pi)*f1*f2*f3*(d + rI + rJ)
+       *(invD*invD);
+}
+
+
 
 //- Area of the disc where a sphere of radius r at distance d from a plane
 //  cuts it [m^2]

@@ -44,11 +44,7 @@ namespace contactLaws
 //- Tangential stiffness kappa sqrt(h/rBar) of eq. 10 [N/m]
 inline scalar tangentialStiffness(const contactGeometry& g, const scalar kappa)
 {
-    if (g.h <= 0)
-    {
-        return 0;
-    }
-    return kappa*std::sqrt(g.h/g.rBar);
+    return kappa*g.sqrtH/g.sqrtRBar;
 }
 
 
@@ -56,16 +52,15 @@ inline scalar tangentialStiffness(const contactGeometry& g, const scalar kappa)
 //  length
 inline vector projectToTangentPlane(const vector& xi, const vector& n)
 {
-    const scalar xiMag = mag(xi);
     const vector xiT(xi - (xi & n)*n);
-    const scalar xiTMag = mag(xiT);
+    const scalar xiT2 = magSqr(xiT);
 
-    if (xiTMag < VSMALL)
+    if (!(xiT2 > 0))
     {
         // Entirely normal (or zero): nothing tangential is left to keep
         return Zero;
     }
-    return xiT*(xiMag/xiTMag);
+    return xiT*std::sqrt(magSqr(xi)/xiT2);
 }
 
 
@@ -93,14 +88,14 @@ inline vector tangentialForce
     xi = projectToTangentPlane(xi, g.n) + vT*dt;
 
     const scalar kT = tangentialStiffness(g, kappa);
-    const scalar springMag = kT*mag(xi);
+    const scalar spring2 = kT*kT*magSqr(xi);
     const scalar coulomb = mu*FnMag;
 
-    if (springMag > coulomb)
+    if (spring2 > coulomb*coulomb)
     {
-        // Sliding: keep the spring at the Coulomb limit
+        // Sliding: keep the spring at the Coulomb limit (the root only then)
         sliding = true;
-        xi *= coulomb/springMag;
+        xi *= coulomb/std::sqrt(spring2);
     }
 
     return -kT*xi;

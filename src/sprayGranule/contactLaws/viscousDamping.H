@@ -35,13 +35,15 @@ namespace contactLaws
 
 //- Damping force on i, eq. 8 [N]
 //  \param gamma  damping coefficient [Pa s]: gamma sqrt(rBar h) dh/dt is N
+inline scalar dampingForceMag(const contactGeometry& g, const scalar gamma)
+{
+    return -gamma*g.sqrtRBar*g.sqrtH*(g.vRel & g.n);
+}
+
+
 inline vector dampingForce(const contactGeometry& g, const scalar gamma)
 {
-    if (g.h <= 0)
-    {
-        return Zero;
-    }
-    return -gamma*std::sqrt(g.rBar*g.h)*(g.vRel & g.n)*g.n;
+    return dampingForceMag(g, gamma)*g.n;
 }
 
 

@@ -126,7 +126,7 @@ inline bool Foam::demIntegrator::pairContact
 
     g = contactLaws::makeContactGeometry
     (
-        p.x[I], p.x[J], p.r[I], p.r[J], p.v[I], p.v[J], p.w[I], p.w[J]
+        dx, d2, p.r[I], p.r[J], p.v[I], p.v[J], p.w[I], p.w[J]
     );
 
     // The cohesion depends on the pair's alpha (eqs. 15-16, the same pure
@@ -477,6 +477,7 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
     label nContacts = 0;
     label nSub = 0;
     scalar tSub = 0;
+    scalar hKick = -1;
     scalar hMin = GREAT;
     scalar hMax = 0;
     for (bool last = false; !last; ++nSub)
@@ -505,6 +506,21 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
         hMin = min(hMin, h);
         hMax = max(hMax, h);
 
+        // The half-kick's factors, for this step size
+        if (h != hKick)
+        {
+            hKick = h;
+            kickF_.setSize(n);
+            kickV_.setSize(n);
+            kickT_.setSize(n);
+            for (label i = 0; i < n; ++i)
+            {
+                kickF_[i] = 0.5*h*p.invM[i];
+                kickV_[i] = 1/(1 + 0.5*h*p.spInvM[i]);
+                kickT_[i] = 0.5*h*p.invI[i];
+            }
+        }
+
         // Half-steps with the drag -Sp v implicit (exactly the explicit
         // Verlet step when Sp = 0)
         bool rebuild = false;
@@ -516,11 +532,9 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
         {
             if (!bodyActive_)
             {
-                p.v[i] =
-                    (p.v[i] + (0.5*h*p.invM[i])*p.F[i])
-                   /(1 + 0.5*h*p.spInvM[i]);
+                p.v[i] = (p.v[i] + kickF_[i]*p.F[i])*kickV_[i];
             }
-            p.w[i] += (0.5*h*p.invI[i])*p.T[i];
+            p.w[i] += kickT_[i]*p.T[i];
 
             if (coupled && !bodyActive_)
             {
@@ -574,11 +588,9 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
         {
             if (!bodyActive_)
             {
-                p.v[i] =
-                    (p.v[i] + (0.5*h*p.invM[i])*p.F[i])
-                   /(1 + 0.5*h*p.spInvM[i]);
+                p.v[i] = (p.v[i] + kickF_[i]*p.F[i])*kickV_[i];
             }
-            p.w[i] += (0.5*h*p.invI[i])*p.T[i];
+            p.w[i] += kickT_[i]*p.T[i];
 
             if (coupled && !bodyActive_)
             {

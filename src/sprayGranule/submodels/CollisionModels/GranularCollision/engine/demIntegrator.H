@@ -120,6 +120,12 @@ private:
         liquidBody body_;
         bool bodyActive_;
 
+        //- The half-kick's factors for the current step h: h/(2m),
+        //  1/(1 + h Sp/(2m)) (the implicit drag) and h/(2I)
+        DynamicList<scalar> kickF_;
+        DynamicList<scalar> kickV_;
+        DynamicList<scalar> kickT_;
+
         //- Each particle's velocity after a half-kick without the drag's
         //  reference, and the reference's share in it (body half-kicks)
         DynamicList<vector> kickA_;
