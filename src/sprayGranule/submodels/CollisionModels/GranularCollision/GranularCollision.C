@@ -49,7 +49,8 @@ Foam::GranularCollision<CloudType>::adaptiveBounds() const
         contactLaws::rayleighTime
         (
             ext.rMin, ext.rhoMax, coeffs_.E(), coeffs_.nu()
-        )
+        ),
+        ext.rMin
     };
 }
 
@@ -111,7 +112,8 @@ Foam::GranularCollision<CloudType>::GranularCollision
     nSubSteps_(0),
     nParticleSteps_(0),
     demTime_(0),
-    demCpuTime_(0)
+    demCpuTime_(0),
+    memoryPerParticle_(0)
 {
     // Keywords that moved or went: an old case must not run with silent
     // defaults
@@ -162,7 +164,8 @@ Foam::GranularCollision<CloudType>::GranularCollision
     nSubSteps_(0),
     nParticleSteps_(0),
     demTime_(0),
-    demCpuTime_(0)
+    demCpuTime_(0),
+    memoryPerParticle_(0)
 {}
 
 
@@ -177,7 +180,8 @@ Foam::GranularCollision<CloudType>::~GranularCollision()
             << nParticleSteps_ << " particle-steps in " << demTime_
             << " s of DEM: " << nParticleSteps_/(demTime_ + VSMALL)
             << " particle-steps/s; " << dem_.list().nBuilds()
-            << " list builds" << endl;
+            << " list builds; DEM data " << memoryPerParticle_
+            << " bytes per particle at most" << endl;
     }
 }
 
@@ -219,7 +223,7 @@ void Foam::GranularCollision<CloudType>::collide()
     const label nFixed = adaptive_ ? 0 : nSubSteps();
     const demIntegrator::adaptiveBounds bounds
     (
-        adaptive_ ? adaptiveBounds() : demIntegrator::adaptiveBounds{0, 0, 0}
+        adaptive_ ? adaptiveBounds() : demIntegrator::adaptiveBounds{0, 0, 0, 0}
     );
     const demIntegrator::stepReport s =
         dem_.integrate(deltaT, nFixed, bounds, coupled, par, rMaxAll_);
@@ -247,6 +251,27 @@ void Foam::GranularCollision<CloudType>::collide()
         WarningInFunction
             << nStopped << " parcels hit a boundary face on the way to"
             << " their DEM position" << endl;
+    }
+    // The engine's own data at its largest: the start states are still held
+    if (parcels.size())
+    {
+        const std::size_t bytes =
+            dem_.memoryBytes() + demMemory::bytes(start_)
+          + demMemory::bytes(index_) + demMemory::bytes(dragShare_);
+        memoryPerParticle_ =
+            max(memoryPerParticle_, scalar(bytes)/parcels.size());
+        if (debug)
+        {
+            const scalar n = parcels.size();
+            Info<< "    DEM data per particle: total " << bytes/n
+                << ", arrays " << dem_.particles().memoryBytes()/n
+                << ", list " << dem_.list().memoryBytes()/n
+                << ", walls " << dem_.walls().memoryBytes()/n
+                << ", start states " << demMemory::bytes(start_)/n
+                << ", index " << demMemory::bytes(index_)/n
+                << ", drag shares " << demMemory::bytes(dragShare_)/n
+                << endl;
+        }
     }
     start_.clear();
 

@@ -56,7 +56,7 @@ Usage
             minSubSteps 1;      // optional
             maxSubSteps 100000; // optional
             adaptiveSubSteps no; // optional
-            rayleighFraction 0.2; // optional, adaptive only
+            rayleighFraction 0.2; // optional, adaptive only (default: none)
             walls       none;   // or planes
             wallCoeffs          // optional, walls planes only
             {
@@ -75,7 +75,7 @@ Usage
         minSubSteps | fewest DEM sub-steps per fluid step  | no  | 1
         maxSubSteps | most DEM sub-steps per fluid step    | no  | 1000000
         adaptiveSubSteps | step from the current contacts  | no  | no
-        rayleighFraction | largest step / Rayleigh time (adaptive) | no | 0.2
+        rayleighFraction | largest step / Rayleigh time (adaptive) | no | none
         walls       | none or planes (flat wall patches)   | no  | none
         wallCoeffs  | particle-wall coefficients           | no  | the pair ones
     \endtable
@@ -213,6 +213,10 @@ class GranularCollision
             //  machine the CPU time is the fair measure)
             scalar demTime_;
             scalar demCpuTime_;
+
+            //- Largest bytes per own particle the engine's own data held
+            //  (arrays, lists, halos, maps; not the mesh or the cloud)
+            scalar memoryPerParticle_;
 
 
     // Private Member Functions

@@ -81,7 +81,7 @@ void Foam::GranularCollision<CloudType>::readRecords
                 {
                     if ((pRel & walls.normal(wi)) < -0.5*mag(pRel))
                     {
-                        walls.xi(i, wi) = rec.collisionData();
+                        walls.setPending(i, wi, rec.collisionData());
                     }
                 }
             }
@@ -98,9 +98,8 @@ void Foam::GranularCollision<CloudType>::writeRecords
 {
     const demParticles& d = dem_.particles();
     const verletList& list = dem_.list();
-    wallPlanes& walls = dem_.walls();
+    const wallPlanes& walls = dem_.walls();
     const bool withHMax = coeffs_.cohesionAreaMaximum();
-    const label nW = walls.size();
 
     const DynamicList<label>& first = list.first();
     const DynamicList<label>& nbr = list.nbr();
@@ -156,19 +155,24 @@ void Foam::GranularCollision<CloudType>::writeRecords
                .record(d.pairNormal(i, j), withHMax);
         }
 
-        for (label wi = 0; wi < nW; ++wi)
+    }
+
+    // The walls' histories of the particles that touch them
+    walls.forCandidates
+    (
+        [&](const label i, const label wi, const vector& xi)
         {
             const scalar dist = walls.distance(wi, d.x[i]);
             if (dist < d.r[i])
             {
-                pI.collisionRecords().matchWallRecord
+                parcels[i]->collisionRecords().matchWallRecord
                 (
                     -dist*walls.normal(wi),
                     d.r[i]
-                ).collisionData() = walls.xi(i, wi);
+                ).collisionData() = xi;
             }
         }
-    }
+    );
 }
 
 

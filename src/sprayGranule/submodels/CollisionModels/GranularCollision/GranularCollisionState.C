@@ -173,7 +173,7 @@ Foam::GranularCollision<CloudType>::gather(CloudType& cloud)
     d.setOwn(n);
     d.J = Zero;
     d.K = Zero;
-    dem_.walls().resetHistories(n);
+    dem_.walls().clearHistories();
 
     linearisedSurface& surface = dem_.surface();
     const auto* capPtr = findCapillaryForce();
@@ -395,7 +395,8 @@ Foam::label Foam::GranularCollision<CloudType>::nSubCycles() const
             };
 
         // The leapfrog half-steps of CollidingParcel::move must not act:
-        // the DEM integrates the contact forces itself
+        // the DEM integrates the contact forces itself (a tracking step at
+        // the velocity they would give can run into the walls)
         p.f() = Zero;
         p.torque() = Zero;
     }

@@ -49,11 +49,13 @@ Foam::demIntegrator::demIntegrator
     (
         sprayGranule::readScalarInRangeOrDefault
         (
-            dict, "rayleighFraction", 0.2, 0, false, 1, true,
-            "0 < rayleighFraction <= 1 (largest step / Rayleigh time)"
+            dict, "rayleighFraction", GREAT, 0, false, 1, true,
+            "0 < rayleighFraction <= 1 (largest step / Rayleigh time; "
+            "optional: no such cap)"
         )
     ),
     vnMax_(0),
+    vParticleMax_(0),
     bodyActive_(false),
     walls_(mesh, dict)
 {
@@ -81,6 +83,7 @@ Foam::demIntegrator::demIntegrator
     maxSubSteps_(d.maxSubSteps_),
     rayleighFraction_(d.rayleighFraction_),
     vnMax_(d.vnMax_),
+    vParticleMax_(0),
     bodyActive_(false),
     walls_(d.walls_)
 {}
@@ -160,6 +163,7 @@ Foam::label Foam::demIntegrator::evaluateForces
     const label n = p.nOwn;
     label nContacts = 0;
     scalar vn2Max = 0;
+    scalar e2Max = 0;
 
     // The law's coefficients without the cohesion, which depends on the
     // pair's alpha (set in pairContact)
@@ -186,6 +190,17 @@ Foam::label Foam::demIntegrator::evaluateForces
                 ++nContacts;
                 vn2Max = max(vn2Max, sqr(g.vRel & g.n));
 
+                if (adaptive)
+                {
+                    // The speed of an impact that stores this contact's
+                    // elastic energy (2/5) F_e h: a preloaded contact at
+                    // rest oscillates like one
+                    e2Max = max
+                    (
+                        e2Max,
+                        (cf.Fe & g.n)*g.h*(p.invM[i] + p.invM[j])
+                    );
+                }
                 if (note)
                 {
                     steps_.noteContact(g, 1/(p.invM[i] + p.invM[j]));
@@ -230,6 +245,14 @@ Foam::label Foam::demIntegrator::evaluateForces
                     ++nContacts;
                 }
                 vn2Max = max(vn2Max, sqr(g.vRel & g.n));
+                if (adaptive)
+                {
+                    e2Max = max
+                    (
+                        e2Max,
+                        (cf.Fe & g.n)*g.h*(p.invM[i] + p.invM[j])
+                    );
+                }
 
                 if (note)
                 {
@@ -255,7 +278,7 @@ Foam::label Foam::demIntegrator::evaluateForces
 
     walls_.addForces(p, dt, note, vn2Max);
 
-    vnMax_ = sqrt(vn2Max);
+    vnMax_ = sqrt(max(vn2Max, 0.8*e2Max));
 
     return nContacts;
 }
@@ -401,11 +424,30 @@ Foam::scalar Foam::demIntegrator::adaptiveStep
         );
     }
 
+    // Guard: no particle moves more than a tenth of the smallest radius in
+    // a step, so that a fast one outside every contact (none to size the
+    // step) still meets its first partner within a resolved step
+    if (vParticleMax_ > VSMALL)
+    {
+        h = min(h, 0.1*b.rMin/vParticleMax_);
+    }
+
     return min(max(h, deltaT/maxSubSteps_), deltaT/minSubSteps_);
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+std::size_t Foam::demIntegrator::memoryBytes() const
+{
+    return
+        particles_.memoryBytes() + list_.memoryBytes()
+      + halo_.memoryBytes() + walls_.memoryBytes() + surface_.memoryBytes()
+      + demMemory::bytes(kickF_) + demMemory::bytes(kickV_)
+      + demMemory::bytes(kickT_) + demMemory::bytes(kickA_)
+      + demMemory::bytes(kickB_);
+}
+
 
 void Foam::demIntegrator::build(const bool parallel, const scalar rMaxAll)
 {
@@ -472,6 +514,12 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
     {
         // The approach speeds of the new list, for the first step
         vnMax_ = approachSpeed();
+        scalar v2 = 0;
+        for (label i = 0; i < n; ++i)
+        {
+            v2 = max(v2, magSqr(p.v[i]));
+        }
+        vParticleMax_ = sqrt(v2);
     }
 
     label nContacts = 0;
@@ -489,6 +537,7 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
             if (parallel)
             {
                 reduce(vnMax_, maxOp<scalar>());
+                reduce(vParticleMax_, maxOp<scalar>());
             }
             h = adaptiveStep(deltaT, b);
             if (tSub + h >= deltaT*(1 - SMALL))
@@ -584,6 +633,7 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
         {
             bodyHalfKick(h, capCoupled, parallel);
         }
+        scalar v2Max = 0;
         for (label i = 0; i < n; ++i)
         {
             if (!bodyActive_)
@@ -591,6 +641,7 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
                 p.v[i] = (p.v[i] + kickF_[i]*p.F[i])*kickV_[i];
             }
             p.w[i] += kickT_[i]*p.T[i];
+            v2Max = max(v2Max, magSqr(p.v[i]));
 
             if (coupled && !bodyActive_)
             {
@@ -607,6 +658,7 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
                 p.K[i] += p.x[i] ^ dJ;
             }
         }
+        vParticleMax_ = sqrt(v2Max);
     }
 
     if (parallel)

@@ -25,13 +25,18 @@ Description
     exactly the momentum the particles lost.
 
     The sub-step is either fixed for the fluid step (the caller's count,
-    the stock path's choice: subCycleChoice) or, adaptive, chosen before
-    every sub-step: the Hertz contact time of the smallest pair at the
-    largest relative normal speed among the touching or approaching pairs
-    of the list, at least the cohesive-well speed, over
-    collisionResolutionSteps; capped by rayleighFraction times the Rayleigh
-    time and by the minSubSteps/maxSubSteps bounds. The last step of a
-    fluid step is shortened to end on it.
+    the stock path's choice: subCycleChoice) or, adaptive, sized by what
+    the contacts need and chosen before every sub-step: the Hertz contact
+    time of the smallest pair at the largest of the relative normal speeds
+    of the touching or approaching pairs of the list, the speed of an
+    impact that stores the largest contact's elastic energy (a preloaded
+    contact at rest oscillates like one) and the cohesive-well speed, over
+    collisionResolutionSteps; no particle moves more than a tenth of the
+    smallest radius in a step (a fast particle outside every contact);
+    optionally capped by rayleighFraction times the Rayleigh time; within
+    the minSubSteps/maxSubSteps bounds. The last step of a fluid step is
+    shortened to end on it. One outlier's speed away from every contact
+    does not shrink every particle's step.
 
     The first half-step uses the contact forces of the last sub-step
     before (the parcels' f and torque), as the stock leapfrog does.
@@ -89,6 +94,9 @@ public:
 
         //- Rayleigh time of the smallest particle [s]
         scalar tRayleigh;
+
+        //- Smallest particle radius [m]
+        scalar rMin;
     };
 
 
@@ -113,6 +121,9 @@ private:
         //- Largest relative normal speed of the list's approaching or
         //  touching pairs at the last evaluation [m/s]
         scalar vnMax_;
+
+        //- Largest particle speed after the last sub-step [m/s]
+        scalar vParticleMax_;
 
         //- The liquid as a rigid body that the drag in the liquid's frame
         //  (liquidFrameDrag) couples to every particle, integrated
@@ -291,6 +302,9 @@ public:
 
 
         // Evaluation
+
+            //- Bytes of the arrays this object holds (capacity, not size)
+            std::size_t memoryBytes() const;
 
             //- Choose the halos (parallel) and build the list and the wall
             //  candidates; rMaxAll the largest radius over all processors

@@ -26,7 +26,7 @@ SourceFiles
 #ifndef demParticles_H
 #define demParticles_H
 
-#include "DynamicList.H"
+#include "demMemory.H"
 #include "vector.H"
 #include <cstdint>
 
@@ -144,6 +144,17 @@ struct demParticles
             invI.setSize(nOwn);
             alpha.setSize(nOwn);
             id.setSize(nOwn);
+        }
+
+        //- Bytes held
+        std::size_t memoryBytes() const
+        {
+            using demMemory::bytes;
+            return
+                bytes(x) + bytes(v) + bytes(w) + bytes(r) + bytes(invM)
+              + bytes(invI) + bytes(alpha) + bytes(id) + bytes(F) + bytes(T)
+              + bytes(Ffluid) + bytes(spInvM) + bytes(FcExp) + bytes(J)
+              + bytes(K);
         }
 
         //- Unit normal from particle J to particle I

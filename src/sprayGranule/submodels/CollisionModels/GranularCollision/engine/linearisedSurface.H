@@ -29,7 +29,7 @@ SourceFiles
 #define linearisedSurface_H
 
 #include "capillaryLaw.H"
-#include "DynamicList.H"
+#include "demMemory.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -142,6 +142,14 @@ public:
                     contactLaws::capillaryForceMag(r, sigma_, theta_, d)
                   - F0_[i]
                 )*n_[i];
+        }
+
+        //- Bytes held
+        std::size_t memoryBytes() const
+        {
+            using demMemory::bytes;
+            return
+                bytes(x0_) + bytes(d0_) + bytes(n_) + bytes(F0_) + bytes(dF_);
         }
 
         //- The change of particle i's force since the start [N]

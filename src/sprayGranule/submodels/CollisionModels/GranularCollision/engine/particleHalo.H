@@ -90,6 +90,20 @@ public:
             const scalar rMaxAll
         );
 
+        //- Bytes held
+        std::size_t memoryBytes() const
+        {
+            std::size_t b = demMemory::bytes(recvStart_) + demMemory::bytes(recvSize_);
+            forAll(send_, proci)
+            {
+                b +=
+                    demMemory::bytes(send_[proci])
+                  + demMemory::bytes(sendBuf_[proci])
+                  + demMemory::bytes(recvBuf_[proci]);
+            }
+            return b;
+        }
+
         //- Exchange the halos' position, velocity and angular velocity
         //  with this processor's rebuild flag; returns whether any
         //  processor needs a list build. Collective.

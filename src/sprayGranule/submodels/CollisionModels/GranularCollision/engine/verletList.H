@@ -149,6 +149,17 @@ public:
                 return nBuilds_;
             }
 
+            //- Bytes held
+            std::size_t memoryBytes() const
+            {
+                using demMemory::bytes;
+                return
+                    bytes(xBuild_) + bytes(first_) + bytes(nbr_)
+                  + bytes(history_) + bytes(haloFirst_) + bytes(haloNbr_)
+                  + bytes(haloHistory_) + bytes(pending_)
+                  + bytes(pendingHalo_);
+            }
+
 
         // Edit
 

@@ -172,10 +172,11 @@ Foam::wallPlanes::wallPlanes(const wallPlanes& w)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::wallPlanes::resetHistories(const label n)
+void Foam::wallPlanes::clearHistories()
 {
-    xi_.setSize(n*size());
-    xi_ = Zero;
+    candidates_.clear();
+    xi_.clear();
+    pending_.clear();
 }
 
 
@@ -186,17 +187,29 @@ void Foam::wallPlanes::selectCandidates
 )
 {
     const label nW = size();
+    forAll(candidates_, k)
+    {
+        if (magSqr(xi_[k]) > 0)
+        {
+            pending_[candidates_[k]] = xi_[k];
+        }
+    }
     candidates_.clear();
+    xi_.clear();
     for (label i = 0; i < p.nOwn; ++i)
     {
         for (label wi = 0; wi < nW; ++wi)
         {
             if (distance(wi, p.x[i]) < p.r[i] + skin)
             {
-                candidates_.append(i*nW + wi);
+                const label iw = i*nW + wi;
+                candidates_.append(iw);
+                const auto it = pending_.find(iw);
+                xi_.append(it == pending_.end() ? vector::zero : it->second);
             }
         }
     }
+    pending_.clear();
 }
 
 
@@ -216,11 +229,12 @@ void Foam::wallPlanes::addForces
 
     const contactLawCoeffs& wc = coeffsPtr_();
 
-    for (const label iw : candidates_)
+    forAll(candidates_, k)
     {
+        const label iw = candidates_[k];
         const label i = iw/nW;
         const label wi = iw - i*nW;
-        vector& xi = xi_[iw];
+        vector& xi = xi_[k];
         const scalar d = distance(wi, p.x[i]);
 
         if (d >= p.r[i])

@@ -31,6 +31,7 @@ SourceFiles
 #include "demParticles.H"
 #include "subCycleChoice.H"
 #include "polyMesh.H"
+#include <unordered_map>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -58,8 +59,12 @@ class wallPlanes
         //- (particle, wall) pairs within the skin, as i*nWalls + wall
         DynamicList<label> candidates_;
 
-        //- Tangential history of every (particle, wall), i*nWalls + wall
+        //- Tangential history of each candidate
         DynamicList<vector> xi_;
+
+        //- Histories waiting for the next selection (from the records, or
+        //  of the candidates of the last one), by i*nWalls + wall
+        std::unordered_map<label, vector> pending_;
 
 
     // Private Member Functions
@@ -101,10 +106,23 @@ public:
                 return normal_[wi];
             }
 
-            //- Tangential history of particle i against plane wi
-            vector& xi(const label i, const label wi)
+            //- Set the history of particle i against plane wi for the next
+            //  candidate selection (a collision record)
+            void setPending(const label i, const label wi, const vector& xi)
             {
-                return xi_[i*size() + wi];
+                pending_[i*size() + wi] = xi;
+            }
+
+            //- Call visit(i, wi, xi) for every candidate
+            template<class Visit>
+            void forCandidates(Visit visit) const
+            {
+                const label nW = size();
+                forAll(candidates_, k)
+                {
+                    const label i = candidates_[k]/nW;
+                    visit(i, candidates_[k] - i*nW, xi_[k]);
+                }
             }
 
             //- The wall coefficients' sub-cycle choice (walls planes only)
@@ -116,10 +134,20 @@ public:
 
         // Evaluation
 
-            //- Zero histories for n own particles
-            void resetHistories(const label n);
+            //- Bytes held
+            std::size_t memoryBytes() const
+            {
+                return
+                    demMemory::bytes(candidates_) + demMemory::bytes(xi_)
+                  + demMemory::bytes(pending_)
+                  + demMemory::bytes(point_) + demMemory::bytes(normal_);
+            }
 
-            //- The (particle, wall) pairs within r + skin
+            //- Forget every history (a new fluid step)
+            void clearHistories();
+
+            //- The (particle, wall) pairs within r + skin, carrying the
+            //  histories over
             void selectCandidates(const demParticles& p, const scalar skin);
 
             //- Add the wall contact forces and torques to p.F, p.T (the
