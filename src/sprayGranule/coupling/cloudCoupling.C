@@ -104,7 +104,8 @@ Foam::cloudCoupling::cloudCoupling
 
     Info<< "Cloud coupling (eq. 11): deposition "
         << (
-               coeffs_.rigidLiquid ? "rigidLiquid"
+               coeffs_.liquidBody ? "liquidBody"
+             : coeffs_.rigidLiquid ? "rigidLiquid"
              : coeffs_.massWeighted ? "massWeighted" : "cell"
            )
         << ", force in "
@@ -195,6 +196,36 @@ void Foam::cloudCoupling::correct
     force_.correctBoundaryConditions();
     SU_.ref().source() += cloud.UTrans().field()/dt;
 
+    if (coeffs_.liquidBody)
+    {
+        // The reactions went to the DEM's liquid body (liquidFrameDrag);
+        // the resolved liquid is not driven. Without that body they would
+        // be lost
+        bool body = false;
+        forAll(cloud.forces(), fi)
+        {
+            const auto* ptr = dynamic_cast
+            <
+                const LiquidFrameDragForce
+                <
+                    sprayGranuleCloud::kinematicCloudType
+                >*
+            >(&cloud.forces()[fi]);
+            body = body || (ptr && ptr->frameBody());
+        }
+        if (!body && cloud.solution().coupled())
+        {
+            FatalIOErrorInFunction(cloud.particleProperties())
+                << "Entry 'deposition liquidBody' (coupling) in "
+                << cloud.particleProperties().name() << " needs the"
+                << " particle force liquidFrameDrag with 'frame body', whose"
+                << " liquid body takes the reactions" << exit(FatalIOError);
+        }
+        SU_ = tmp<fvVectorMatrix>(new fvVectorMatrix(U, dimForce));
+        force_.primitiveFieldRef() = Zero;
+        force_.correctBoundaryConditions();
+        return;
+    }
     if (coeffs_.rigidLiquid)
     {
         depositRigid(cloud, U);

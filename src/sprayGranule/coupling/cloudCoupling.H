@@ -41,7 +41,12 @@ Description
       pulls a particle by its contact line, and the pull's reaction on the
       resolved liquid is a force on the drop as a whole, not a jet in the
       particle's cell. With the engine and liquidFrameDrag the liquid's
-      rigid motion is integrated with the particles (exact and stable).
+      rigid motion is integrated with the particles (exact and stable);
+    - liquidBody: the reactions stay with the liquid body of the drag in the
+      liquid's frame (liquidFrameDrag frame body), which the DEM integrates
+      with the particles: momentum and angular momentum of particles and
+      liquid body are exact, and the resolved VoF liquid, which evolves by
+      evaporation and surface tension, is not driven by the particles.
     The reactions' moment about their cells' centres, which the cell
     average loses, can be restored as a couple per cell (torque cells:
     torqueCouple.H; engine only).
@@ -51,7 +56,7 @@ Usage
     \verbatim
     coupling
     {
-        deposition  massWeighted;   // or cell, rigidLiquid
+        deposition  massWeighted;   // or cell, rigidLiquid, liquidBody
         alpha       alpha.water;    // the liquid of rigidLiquid
         forceIn     faces;          // or cells
         torque      none;           // or cells
@@ -61,7 +66,7 @@ Usage
 
     \table
         Property    | Description                              | Required | Default
-        deposition  | cell, massWeighted or rigidLiquid        | no  | massWeighted
+        deposition  | cell, massWeighted, rigidLiquid or liquidBody | no | massWeighted
         alpha       | the liquid's volume fraction (rigidLiquid) | no | alpha.water
         forceIn     | faces (body-force flux) or cells (matrix) | no  | faces
         torque      | none or cells (the lost couple restored)  | no  | none

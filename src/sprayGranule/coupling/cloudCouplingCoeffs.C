@@ -21,12 +21,14 @@ Foam::cloudCouplingCoeffs::cloudCouplingCoeffs
     (
         sprayGranule::readChoiceOrDefault
         (
-            dict, "deposition", {"cell", "massWeighted", "rigidLiquid"},
+            dict, "deposition",
+            {"cell", "massWeighted", "rigidLiquid", "liquidBody"},
             "massWeighted"
         )
     );
     massWeighted = (deposition == "massWeighted");
     rigidLiquid = (deposition == "rigidLiquid");
+    liquidBody = (deposition == "liquidBody");
     alphaName = dict.getOrDefault<word>("alpha", "alpha.water");
     forceInFaces =
         sprayGranule::readChoiceOrDefault
@@ -44,7 +46,7 @@ Foam::cloudCouplingCoeffs::cloudCouplingCoeffs
             dict, "drag", {"conservative", "stock"}, "conservative"
         ) == "conservative";
 
-    if (rigidLiquid && torque)
+    if ((rigidLiquid || liquidBody) && torque)
     {
         FatalIOErrorInFunction(dict)
             << "Entries 'deposition rigidLiquid' and 'torque cells' in "

@@ -41,6 +41,10 @@ struct cloudCouplingCoeffs
     //  the liquid (deposition rigidLiquid)
     bool rigidLiquid;
 
+    //- The reactions stay with the liquid body of the drag in the liquid's
+    //  frame; the VoF liquid is not driven (deposition liquidBody)
+    bool liquidBody;
+
     //- The liquid volume fraction field of rigidLiquid
     word alphaName;
 

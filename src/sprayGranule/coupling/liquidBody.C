@@ -52,6 +52,34 @@ Foam::liquidBody::liquidBody
 }
 
 
+Foam::liquidBody::liquidBody
+(
+    const volScalarField& alpha,
+    const scalar rhoL,
+    const vector& U,
+    const vector& Omega
+)
+:
+    liquidBody()
+{
+    const fvMesh& mesh = alpha.mesh();
+    const scalarField& V = mesh.V().field();
+    const vectorField& C = mesh.C().primitiveField();
+    const scalarField m(rhoL*min(max(alpha.primitiveField(), scalar(0)), scalar(1))*V);
+
+    M_ = gSum(m);
+    if (M_ <= VSMALL)
+    {
+        return;
+    }
+    X_ = gSum(m*C)/M_;
+    const vectorField r(C - X_);
+    I_ = gSum(m*(magSqr(r)*symmTensor::I - sqr(r)));
+    U_ = U;
+    Omega_ = Omega;
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::tmp<Foam::vectorField> Foam::liquidBody::forceDensity

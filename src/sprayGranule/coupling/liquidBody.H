@@ -76,6 +76,16 @@ public:
             const volVectorField& U
         );
 
+        //- The liquid of alpha, density rhoL [kg/m^3], with the given
+        //  rigid motion (collective)
+        liquidBody
+        (
+            const volScalarField& alpha,
+            const scalar rhoL,
+            const vector& U,
+            const vector& Omega
+        );
+
 
     // Member Functions
 

@@ -228,6 +228,17 @@ void Foam::GranularCollision<CloudType>::collide()
     const demIntegrator::stepReport s =
         dem_.integrate(deltaT, nFixed, bounds, coupled, par, rMaxAll_);
 
+    // The liquid as a body of its own (liquidFrameDrag frame body) keeps
+    // the motion the sub-steps gave it
+    if (dem_.bodyActive())
+    {
+        const auto* dragPtr = findFrameDrag();
+        if (dragPtr && dragPtr->frameBody())
+        {
+            dragPtr->setBodyMotion(dem_.body().velocity(), dem_.body().omega());
+        }
+    }
+
     // 4. Every parcel to its DEM position and velocity, its contacts into
     //    its records
     label nStopped = 0;

@@ -12,6 +12,49 @@
 #include "checkedRead.H"
 #include "transportPropertiesDict.H"
 #include "mathematicalConstants.H"
+#include "localIOdictionary.H"
+
+// * * * * * * * * * * * * * * * Local Classes * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- The body's motion in the time directories, read back on a restart
+class liquidFrameDragState
+:
+    public localIOdictionary
+{
+    const vector& U_;
+    const vector& Omega_;
+
+public:
+
+    liquidFrameDragState
+    (
+        const IOobject& io,
+        const vector& U,
+        const vector& Omega
+    )
+    :
+        localIOdictionary(io),
+        U_(U),
+        Omega_(Omega)
+    {}
+
+    //- To 17 digits: a restart continues bit for bit
+    virtual bool writeData(Ostream& os) const
+    {
+        dictionary& d = const_cast<liquidFrameDragState&>(*this);
+        d.set("U", U_);
+        d.set("Omega", Omega_);
+        const int precision = os.precision(17);
+        const bool ok = localIOdictionary::writeData(os);
+        os.precision(precision);
+        return ok;
+    }
+};
+
+} // End namespace Foam
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -34,7 +77,17 @@ Foam::LiquidFrameDragForce<CloudType>::LiquidFrameDragForce
     ),
     rhoL_(0),
     mu_(0),
+    frameBody_
+    (
+        sprayGranule::readChoiceOrDefault
+        (
+            this->coeffs(), "frame", {"body", "fluid"}, "body"
+        ) == "body"
+    ),
     body_(),
+    bodyU_(Zero),
+    bodyOmega_(Zero),
+    statePtr_(),
     capPtr_(nullptr),
     checked_(false)
 {
@@ -48,8 +101,36 @@ Foam::LiquidFrameDragForce<CloudType>::LiquidFrameDragForce
       ? sprayGranule::readPositive(this->coeffs(), "mu")
       : rhoL_*dimensionedScalar("nu", dimViscosity, phaseDict).value();
 
-    Info<< "    liquidFrameDrag: 6 pi mu_d r f in the liquid's frame, mu_d = "
-        << mu_ << " Pa s, rho_l = " << rhoL_ << " kg/m^3" << endl;
+    if (frameBody_)
+    {
+        // The body's motion of the start time, if the run restarts
+        const Time& runTime = mesh.time();
+        liquidFrameDragState* s = new liquidFrameDragState
+        (
+            IOobject
+            (
+                "liquidFrameDragState",
+                runTime.timeName(),
+                fileName("uniform")/CloudType::prefix/owner.name(),
+                mesh,
+                IOobject::READ_IF_PRESENT,
+                IOobject::AUTO_WRITE
+            ),
+            bodyU_,
+            bodyOmega_
+        );
+        statePtr_.reset(s);
+        if (s->found("U"))
+        {
+            bodyU_ = s->get<vector>("U");
+            bodyOmega_ = s->get<vector>("Omega");
+        }
+    }
+
+    Info<< "    liquidFrameDrag: 6 pi mu_d r f in the liquid's frame ("
+        << (frameBody_ ? "its own rigid body" : "the VoF liquid's rigid motion")
+        << "), mu_d = " << mu_ << " Pa s, rho_l = " << rhoL_ << " kg/m^3"
+        << endl;
 }
 
 
@@ -63,7 +144,11 @@ Foam::LiquidFrameDragForce<CloudType>::LiquidFrameDragForce
     alphaName_(df.alphaName_),
     rhoL_(df.rhoL_),
     mu_(df.mu_),
+    frameBody_(df.frameBody_),
     body_(df.body_),
+    bodyU_(df.bodyU_),
+    bodyOmega_(df.bodyOmega_),
+    statePtr_(),
     capPtr_(nullptr),
     checked_(false)
 {}
@@ -128,12 +213,12 @@ void Foam::LiquidFrameDragForce<CloudType>::cacheFields(const bool store)
     if (store)
     {
         checkForces();
-        body_ = liquidBody
-        (
-            this->mesh().template lookupObject<volScalarField>(alphaName_),
-            rhoL_,
-            this->owner().U()
-        );
+        const volScalarField& alpha =
+            this->mesh().template lookupObject<volScalarField>(alphaName_);
+        body_ =
+            frameBody_
+          ? liquidBody(alpha, rhoL_, bodyU_, bodyOmega_)
+          : liquidBody(alpha, rhoL_, this->owner().U());
     }
 }
 

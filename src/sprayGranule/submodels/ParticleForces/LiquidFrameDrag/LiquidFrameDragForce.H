@@ -16,8 +16,8 @@ Description
             \vec{F} = 6 \pi \mu_d r f (\vec{U}_l + \vec{\Omega}_l \times
             (\vec{x} - \vec{X}_l) - \vec{v})
         \f]
-    with U_l, Omega_l the translation and rotation that carry the liquid's
-    momentum and angular momentum about its centroid X_l (liquidBody), f the
+    with U_l, Omega_l the translation and rotation of the liquid as a rigid
+    body about its centroid X_l (liquidBody), f the
     fraction of the sphere's volume below the liquid surface, from the
     capillary force's depth (contactLaws::immersedFraction; without a
     capillary force the particle's alpha), and mu_d the drag viscosity.
@@ -31,14 +31,27 @@ Description
     motion (the capillary snap, the rattling in the packing) and keeps the
     granule with its liquid, and nothing else.
 
+    Which rigid motion (frame):
+    - body (default): the liquid as a body of the DEM: its mass, centroid
+      and inertia from alpha at every fluid step, its motion its own, kept
+      from step to step (and for a restart in
+      <time>/uniform/lagrangian/<cloud>/liquidFrameDragState), changed only
+      by the particles' coupled impulses (drag, capillary). Momentum and
+      angular momentum of particles and liquid are then exact, and nothing
+      of the VoF's velocity field (its spurious currents, the ragged flow
+      of the last liquid among the particles) reaches the particles. Use it
+      with cloudCoupling's 'deposition liquidBody': the resolved VoF liquid
+      is not driven by the particles' unresolved reactions.
+    - fluid: the translation and rotation that carry the VoF liquid's
+      momentum and angular momentum, measured at every fluid step (use it
+      with 'deposition rigidLiquid', which hands the reactions back to the
+      VoF liquid as a rigid acceleration).
     With the engine granularCollision and a coupled cloud the liquid's
     rigid motion is integrated implicitly with the particles in every
-    sub-step (the liquid's momentum and angular momentum receive every
-    coupled impulse), so the exchange is exact and stable for any ratio of
-    particle to liquid mass (late in the drying the particles outweigh the
-    liquid). Its reaction belongs on the liquid as a whole: cloudCoupling's
-    'deposition rigidLiquid'. The stock path takes the liquid's motion at
-    the start of the fluid step.
+    sub-step (it receives every coupled impulse), so the exchange is exact
+    and stable for any ratio of particle to liquid mass (late in the drying
+    the particles outweigh the liquid). The stock path takes the liquid's
+    motion at the start of the fluid step (frame body: at rest).
 
     Not together with stokesDrag (FatalError).
 
@@ -50,6 +63,7 @@ Usage
         {
             alpha   alpha.water;    // optional
             mu      6.5e-3;         // drag viscosity [Pa s], optional
+            frame   body;           // or fluid, optional
         }
     }
     \endverbatim
@@ -58,6 +72,7 @@ Usage
         Property    | Description                              | Required | Default
         alpha       | liquid volume fraction field             | no  | alpha.water
         mu          | drag viscosity mu_d [Pa s], > 0          | no  | the liquid's rho nu (transportProperties)
+        frame       | body or fluid (above)                    | no  | body
     \endtable
 
 SourceFiles
@@ -98,8 +113,17 @@ class LiquidFrameDragForce
         //- Drag viscosity [Pa s]
         scalar mu_;
 
+        //- The liquid's own motion (frame body) rather than the VoF's
+        bool frameBody_;
+
         //- The liquid as a rigid body at the start of the fluid step
         liquidBody body_;
+
+        //- The body's motion at the end of the last fluid step (frame
+        //  body), and its record for a restart
+        mutable vector bodyU_;
+        mutable vector bodyOmega_;
+        autoPtr<regIOobject> statePtr_;
 
         //- The cloud's capillary force, for the depth (nullptr: alpha)
         mutable const CapillaryForce<CloudType>* capPtr_;
@@ -115,6 +139,9 @@ class LiquidFrameDragForce
 
 
 public:
+
+    //- The state object writes the body's motion
+    friend class liquidFrameDragState;
 
     //- Runtime type information
     TypeName("liquidFrameDrag");
@@ -161,6 +188,20 @@ public:
             scalar rhoL() const
             {
                 return rhoL_;
+            }
+
+            //- True for frame body
+            bool frameBody() const
+            {
+                return frameBody_;
+            }
+
+            //- The body's motion at the end of the fluid step (the engine
+            //  integrated it), for the next step (frame body)
+            void setBodyMotion(const vector& U, const vector& Omega) const
+            {
+                bodyU_ = U;
+                bodyOmega_ = Omega;
             }
 
             //- The particle's immersed volume fraction
