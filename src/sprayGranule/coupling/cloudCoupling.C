@@ -104,7 +104,8 @@ Foam::cloudCoupling::cloudCoupling
 
     Info<< "Cloud coupling (eq. 11): deposition "
         << (
-               coeffs_.liquidBody ? "liquidBody"
+               coeffs_.none ? "none (held by the drop's frame)"
+             : coeffs_.liquidBody ? "liquidBody"
              : coeffs_.rigidLiquid ? "rigidLiquid"
              : coeffs_.massWeighted ? "massWeighted" : "cell"
            )
@@ -196,6 +197,18 @@ void Foam::cloudCoupling::correct
     force_.correctBoundaryConditions();
     SU_.ref().source() += cloud.UTrans().field()/dt;
 
+    if (coeffs_.none)
+    {
+        // The drop's frame holds the reactions: what it took, for the
+        // momentum's bookkeeping
+        const vector F(gSum(cloud.UTrans().field())/dt);
+        Info<< "Cloud coupling: the frame held the reactions' force " << F
+            << " N" << endl;
+        SU_ = tmp<fvVectorMatrix>(new fvVectorMatrix(U, dimForce));
+        force_.primitiveFieldRef() = Zero;
+        force_.correctBoundaryConditions();
+        return;
+    }
     if (coeffs_.liquidBody)
     {
         // The reactions went to the DEM's liquid body (liquidFrameDrag);

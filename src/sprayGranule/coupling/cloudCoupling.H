@@ -46,7 +46,10 @@ Description
       liquid's frame (liquidFrameDrag frame body), which the DEM integrates
       with the particles: momentum and angular momentum of particles and
       liquid body are exact, and the resolved VoF liquid, which evolves by
-      evaporation and surface tension, is not driven by the particles.
+      evaporation and surface tension, is not driven by the particles;
+    - none: the reactions are held by the drop's frame (liquidFrameDrag
+      frame fixed: a drop that rests), their sum reported every step; the
+      resolved liquid is not driven.
     The reactions' moment about their cells' centres, which the cell
     average loses, can be restored as a couple per cell (torque cells:
     torqueCouple.H; engine only).
@@ -56,7 +59,7 @@ Usage
     \verbatim
     coupling
     {
-        deposition  massWeighted;   // or cell, rigidLiquid, liquidBody
+        deposition  massWeighted;   // or cell, rigidLiquid, liquidBody, none
         alpha       alpha.water;    // the liquid of rigidLiquid
         forceIn     faces;          // or cells
         torque      none;           // or cells
@@ -66,7 +69,7 @@ Usage
 
     \table
         Property    | Description                              | Required | Default
-        deposition  | cell, massWeighted, rigidLiquid or liquidBody | no | massWeighted
+        deposition  | cell, massWeighted, rigidLiquid, liquidBody, none | no | massWeighted
         alpha       | the liquid's volume fraction (rigidLiquid) | no | alpha.water
         forceIn     | faces (body-force flux) or cells (matrix) | no  | faces
         torque      | none or cells (the lost couple restored)  | no  | none

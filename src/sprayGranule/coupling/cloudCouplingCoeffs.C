@@ -22,13 +22,14 @@ Foam::cloudCouplingCoeffs::cloudCouplingCoeffs
         sprayGranule::readChoiceOrDefault
         (
             dict, "deposition",
-            {"cell", "massWeighted", "rigidLiquid", "liquidBody"},
+            {"cell", "massWeighted", "rigidLiquid", "liquidBody", "none"},
             "massWeighted"
         )
     );
     massWeighted = (deposition == "massWeighted");
     rigidLiquid = (deposition == "rigidLiquid");
     liquidBody = (deposition == "liquidBody");
+    none = (deposition == "none");
     alphaName = dict.getOrDefault<word>("alpha", "alpha.water");
     forceInFaces =
         sprayGranule::readChoiceOrDefault
@@ -46,7 +47,7 @@ Foam::cloudCouplingCoeffs::cloudCouplingCoeffs
             dict, "drag", {"conservative", "stock"}, "conservative"
         ) == "conservative";
 
-    if ((rigidLiquid || liquidBody) && torque)
+    if ((rigidLiquid || liquidBody || none) && torque)
     {
         FatalIOErrorInFunction(dict)
             << "Entries 'deposition rigidLiquid' and 'torque cells' in "

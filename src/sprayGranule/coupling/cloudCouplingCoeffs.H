@@ -45,6 +45,10 @@ struct cloudCouplingCoeffs
     //  frame; the VoF liquid is not driven (deposition liquidBody)
     bool liquidBody;
 
+    //- The reactions are held by the drop's frame; the VoF liquid is not
+    //  driven (deposition none)
+    bool none;
+
     //- The liquid volume fraction field of rigidLiquid
     word alphaName;
 

@@ -77,13 +77,14 @@ Foam::LiquidFrameDragForce<CloudType>::LiquidFrameDragForce
     ),
     rhoL_(0),
     mu_(0),
-    frameBody_
+    frame_
     (
         sprayGranule::readChoiceOrDefault
         (
-            this->coeffs(), "frame", {"body", "fluid"}, "body"
-        ) == "body"
+            this->coeffs(), "frame", {"fixed", "body", "fluid"}, "fixed"
+        )
     ),
+    frameBody_(frame_ == "body"),
     body_(),
     bodyU_(Zero),
     bodyOmega_(Zero),
@@ -128,7 +129,11 @@ Foam::LiquidFrameDragForce<CloudType>::LiquidFrameDragForce
     }
 
     Info<< "    liquidFrameDrag: 6 pi mu_d r f in the liquid's frame ("
-        << (frameBody_ ? "its own rigid body" : "the VoF liquid's rigid motion")
+        << (
+               frameBody_ ? "its own rigid body"
+             : frame_ == "fluid" ? "the VoF liquid's rigid motion"
+             : "at rest"
+           )
         << "), mu_d = " << mu_ << " Pa s, rho_l = " << rhoL_ << " kg/m^3"
         << endl;
 }
@@ -144,6 +149,7 @@ Foam::LiquidFrameDragForce<CloudType>::LiquidFrameDragForce
     alphaName_(df.alphaName_),
     rhoL_(df.rhoL_),
     mu_(df.mu_),
+    frame_(df.frame_),
     frameBody_(df.frameBody_),
     body_(df.body_),
     bodyU_(df.bodyU_),
@@ -216,7 +222,9 @@ void Foam::LiquidFrameDragForce<CloudType>::cacheFields(const bool store)
         const volScalarField& alpha =
             this->mesh().template lookupObject<volScalarField>(alphaName_);
         body_ =
-            frameBody_
+            frame_ == "fixed"
+          ? liquidBody()
+          : frameBody_
           ? liquidBody(alpha, rhoL_, bodyU_, bodyOmega_)
           : liquidBody(alpha, rhoL_, this->owner().U());
     }

@@ -32,7 +32,16 @@ Description
     granule with its liquid, and nothing else.
 
     Which rigid motion (frame):
-    - body (default): the liquid as a body of the DEM: its mass, centroid
+    - fixed (default): rest in the mesh's frame, eq. 12 as printed
+      (6 pi mu r v, the particle's own velocity), for a drop whose liquid
+      is not driven by the particles ('deposition none') and carries no net
+      surface-tension force (transportProperties surfaceTensionNetForce
+      removed): the drop then rests, and the drag damps every motion of the
+      particles against it, their drift and spin as a whole included. The
+      reactions of the particles' coupled forces are held by that frame
+      (the engine reports their sum): the liquid of the VoF, which the
+      unresolved menisci between the particles would hold, is not driven;
+    - body: the liquid as a body of the DEM: its mass, centroid
       and inertia from alpha at every fluid step, its motion its own, kept
       from step to step (and for a restart in
       <time>/uniform/lagrangian/<cloud>/liquidFrameDragState), changed only
@@ -53,6 +62,14 @@ Description
     the particles outweigh the liquid). The stock path takes the liquid's
     motion at the start of the fluid step (frame body: at rest).
 
+    Why fixed is the default: measured on a 200 um granule (validation/
+    couplingArtefacts), the VoF liquid's rigid-motion estimate of the last
+    liquid among the particles reaches cm/s and hundreds of rad/s from its
+    ragged currents, and a particle that follows it drifts with it; and a
+    liquid body that only the particles push (frame body) becomes lighter
+    than they are as it dries, so nothing keeps the granule from drifting
+    and spinning under the fluctuating net of the capillary pulls.
+
     Not together with stokesDrag (FatalError).
 
 Usage
@@ -63,7 +80,7 @@ Usage
         {
             alpha   alpha.water;    // optional
             mu      6.5e-3;         // drag viscosity [Pa s], optional
-            frame   body;           // or fluid, optional
+            frame   fixed;          // or body, fluid; optional
         }
     }
     \endverbatim
@@ -72,7 +89,7 @@ Usage
         Property    | Description                              | Required | Default
         alpha       | liquid volume fraction field             | no  | alpha.water
         mu          | drag viscosity mu_d [Pa s], > 0          | no  | the liquid's rho nu (transportProperties)
-        frame       | body or fluid (above)                    | no  | body
+        frame       | fixed, body or fluid (above)             | no  | fixed
     \endtable
 
 SourceFiles
@@ -113,7 +130,9 @@ class LiquidFrameDragForce
         //- Drag viscosity [Pa s]
         scalar mu_;
 
-        //- The liquid's own motion (frame body) rather than the VoF's
+        //- The frame: at rest, the liquid's own motion (body) or the VoF's
+        //  (fluid)
+        word frame_;
         bool frameBody_;
 
         //- The liquid as a rigid body at the start of the fluid step
