@@ -41,13 +41,21 @@ const auto readStopAtLiquidFraction = [&runTime]()
 };
 readMaxEvaporationCo();
 readStopAtLiquidFraction();
+// maxCapillaryCo scales Brackbill's capillary-wave limit (below). 1 is
+// Brackbill's bound for an inviscid interface; a viscous one is stable at
+// larger steps (Galusinski & Vigneaux, J. Comput. Phys. 227 (2008) 6140:
+// dt < max(C2 mu dx/sigma, ...), C2 ~ 10, i.e. ~100x Brackbill's for
+// Table 1's liquid). Measured stable and as accurate as at 1 up to 8 (the
+// static and the evaporating drop at 20 and 30 cells/mm, the granule:
+// validation/performance/README.md); above 8 it is not measured, refused.
 const scalar maxCapillaryCo
 (
     sprayGranule::readScalarInRangeOrDefault
     (
-        runTime.controlDict(), "maxCapillaryCo", 1, 0, false, 1, true,
-        "0 < maxCapillaryCo <= 1 (Brackbill's limit: above 1 capillary"
-        " waves grow)"
+        runTime.controlDict(), "maxCapillaryCo", 1, 0, false, 8, true,
+        "0 < maxCapillaryCo <= 8 (1: Brackbill's capillary-wave limit; a"
+        " viscous liquid is stable at larger steps, measured up to 8:"
+        " validation/performance/README.md)"
     )
 );
 
