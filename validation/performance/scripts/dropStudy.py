@@ -12,7 +12,8 @@ each maxCapillaryCo (maxDeltaT raised out of the way, 1e-3 s):
     validation/d2Law), peak spurious velocity over the written times;
 and for each run its fluid steps, CPU time (ExecutionTime) and which limit
 set the time step (capillary, maxDeltaT, Courant, interface Courant, or the
-evaporation limit maxEvaporationCo), counted over the steps.
+evaporation limit maxEvaporationCo or a write time, growth at most x1.2 a step),
+counted over the steps.
 
     dropStudy.py --out DIR --settings oldDrop,drop --capCo 1,2,4,8 --cells 20,30 --static 30
     (--csv FILE for the table; a finished run is not run again)
@@ -100,16 +101,21 @@ def limits(log, controls):
             prev = r
             continue
         dt0 = prev["dt"]
-        cand = {"capillary": cap or 1e300, "maxDeltaT": controls["maxDeltaT"],
-                "Courant": controls["maxCo"] * dt0 / (r["Co"] + 1e-300),
-                "interface Courant": controls["maxAlphaCo"] * dt0 / (r.get("aCo", 0) + 1e-300),
-                "growth x1.2": 1.2 * dt0}
+        # setDeltaT.H: f from the Courant numbers, growth min(f, 1 + 0.1 f, 1.2)
+        fCo = controls["maxCo"] / (r["Co"] + 1e-300)
+        fAlpha = controls["maxAlphaCo"] / (r.get("aCo", 0) + 1e-300)
+        f = min(fCo, fAlpha)
+        grow = min(f, 1 + 0.1 * f, 1.2)
+        if grow == 1.2:
+            label = "growth x1.2"
+        else:
+            label = "Courant" if fCo <= fAlpha else "interface Courant"
+            if f >= 1:
+                label += " (its damped growth)"
+        cand = {"capillary": cap or 1e300, "maxDeltaT": controls["maxDeltaT"], label: grow * dt0}
         name = min(cand, key=cand.get)
         if r["dt"] < 0.99 * cand[name]:
-            name = "evaporation"
-        elif name == "Courant" or name == "interface Courant":
-            # interFoam damps the Courant growth to 1 + 0.1 f
-            pass
+            name = "evaporation or a write time"
         counts[name] = counts.get(name, 0) + 1
         prev = r
     dts = sorted(r["dt"] for r in rows)
