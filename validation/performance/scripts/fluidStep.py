@@ -116,6 +116,8 @@ SMOOTH = "solver smoothSolver; smoother symGaussSeidel; tolerance %s; relTol %s;
 VARIANTS = {
     "old": ("sprayGranuleFoam", OLD, "the settings before issue 16"),
     "tutorial": ("sprayGranuleFoam", None, "the tutorial's files as they are"),
+    "tutorialOldStep": ("sprayGranuleFoam", "oldStep",
+                        "the tutorial's files with the old time step (maxCapillaryCo 1, maxDeltaT 2e-5)"),
     "interFoam": ("interFoam", OLD, "Debian's interFoam, the old settings"),
     "interFoamTutorial": ("interFoam", None, "Debian's interFoam, the tutorial's settings"),
     # pressure
@@ -173,6 +175,8 @@ combine("uRelTol0.01pTol1e-7", "uRelTol0.01", "pTol1e-7")
 combine("nCorr2uRelTol0.01", "nCorr2", "uRelTol0.01")
 combine("uPBiCGStabPTol1e-7", "uPBiCGStab", "pTol1e-7")
 combine("uRelTol0.001pTol1e-7", "uRelTol0.001", "pTol1e-7")
+combine("uPBiCGStabPTol1e-6", "uPBiCGStab", "pTol1e-6")
+combine("uPBiCGStabPTol1e-7Limiter1", "uPBiCGStab", "pTol1e-7", "alphaLimiter1")
 
 
 def foamSet(case, f, entry, value):
@@ -238,7 +242,10 @@ def makeVariant(out, base, name, steps):
     c = os.path.join(out, name)
     shutil.rmtree(c, ignore_errors=True)
     shutil.copytree(base, c, symlinks=True)
-    if settings is not None:
+    if settings == "oldStep":
+        for e in ("maxCapillaryCo", "maxDeltaT"):
+            foamSet(c, CD, e, OLD[CD][e])
+    elif settings is not None:
         open(os.path.join(c, FVS), "w").write(fvSolution(settings))
         for e, v in settings[CD].items():
             foamSet(c, CD, e, v)
@@ -302,7 +309,10 @@ def main():
     ap.add_argument("--list", action="store_true")
     ap.add_argument("--results", help="append the benchmark's rows (fluid step new/old with its target "
                     "--target, new/interFoam) to this results.csv and print their PASS/FAIL/INFO lines")
-    ap.add_argument("--new", default="tutorial", help="with --results: the variant that is 'new'")
+    ap.add_argument("--new", default="tutorialOldStep",
+                    help="with --results: the variant that is 'new' (per step, at the old time step)")
+    ap.add_argument("--newOwnStep", default="tutorial",
+                    help="with --results: 'new' with its own time step (cost per simulated time)")
     ap.add_argument("--target", type=float, help="with --results: new/old at most this (none: an INFO row)")
     ap.add_argument("--prefix", default="fluidStep", help="with --results: the rows' name prefix")
     a = ap.parse_args()
@@ -380,10 +390,13 @@ def main():
 
 
 def results(a, summary):
-    """The benchmark's rows: new/old (target), new/interFoam and old/interFoam (INFO)."""
+    """The benchmark's rows: the fluid step new/old at the old time step (target), the
+    fluid's cost per simulated time with the new time step (new/old), new/interFoam and
+    old/interFoam at the old step (INFO)."""
     import time
     runtime = "%.0f" % (time.time() - START)
     new, old, ref = summary.get(a.new), summary.get(a.reference), summary.get("interFoam")
+    own = summary.get(a.newOwnStep) if a.newOwnStep else None
     rows, status = [], 0
     what = "median over %d rounds of CPU per fluid step (ExecutionTime), each against the mean of the " \
         "%s runs just before and after it; %d steps after %d, %s" % (
@@ -397,13 +410,20 @@ def results(a, summary):
     else:
         ok = a.target is None or new["ratio"] <= a.target
         status |= not ok
-        print("%s %s_new_over_old: ratio = %.3f (rounds %.3f..%.3f; %.1f against %.1f ms), %s %s"
+        print("%s %s_new_over_old: ratio = %.3f (rounds %.3f..%.3f; %.1f against %.1f ms at dt %.3g s), %s %s"
               % ("INFO" if a.target is None else "PASS" if ok else "FAIL", a.prefix, new["ratio"],
-                 new["min"], new["max"], new["ms"], old["ms"], what,
+                 new["min"], new["max"], new["ms"], old["ms"], new["dt"], what,
                  "(a figure, no target)" if a.target is None else "(tolerance %g)" % a.target))
         rows.append(("%s_new_over_old" % a.prefix, "%.4g" % new["ratio"], target, "-"))
         rows.append(("%s_new_ms" % a.prefix, "%.4g" % new["ms"], "", "ms"))
         rows.append(("%s_old_ms" % a.prefix, "%.4g" % old["ms"], "", "ms"))
+    if own is not None and old is not None:
+        perTime = own["ratio"] * old["dt"] / own["dt"]
+        print("INFO %s_perSimulatedTime_new_over_old: ratio = %.3f (the new time step %.3g s against %.3g s: "
+              "%.3f per step) (a figure, no target: with the particles the Courant limit holds the step near "
+              "the old one)" % (a.prefix, perTime, own["dt"], old["dt"], own["ratio"]))
+        rows.append(("%s_perSimulatedTime_new_over_old" % a.prefix, "%.4g" % perTime, "", "-"))
+        rows.append(("%s_newOwnStep_over_old" % a.prefix, "%.4g" % own["ratio"], "", "-"))
     if ref is not None and new is not None:
         r = new["ratio"] / ref["ratio"]
         print("INFO %s_new_over_interFoam: ratio = %.3f (Debian's interFoam on the same case and the old "
