@@ -397,6 +397,9 @@ def results(a, summary):
     runtime = "%.0f" % (time.time() - START)
     new, old, ref = summary.get(a.new), summary.get(a.reference), summary.get("interFoam")
     own = summary.get(a.newOwnStep) if a.newOwnStep else None
+    if a.newOwnStep and own is None:
+        print("INFO %s_perSimulatedTime_new_over_old: not measured (%s not among the variants)"
+              % (a.prefix, a.newOwnStep))
     rows, status = [], 0
     what = "median over %d rounds of CPU per fluid step (ExecutionTime), each against the mean of the " \
         "%s runs just before and after it; %d steps after %d, %s" % (
