@@ -1,13 +1,24 @@
-// CSF face force sigma*kappa*snGrad(alpha) for this PIMPLE iteration
-if (curvatureSmoothing > 0)
+// CSF face force sigma*kappa_f*snGrad(alpha) for this PIMPLE iteration
+// (options: createSurfaceTension.H)
 {
-    surfaceTensionForce =
-        fvc::interpolate
+    if (ownCsf)
+    {
+        const tmp<volScalarField> tAlphaF
         (
-            sigmaConst*sprayGranule::smoothedCurvature(alpha1, curvatureSmoothing)
-        )*fvc::snGrad(alpha1);
-}
-else
-{
-    surfaceTensionForce = mixture.surfaceTensionForce();
+            csfSharpening > 0
+          ? sprayGranule::sharpenedAlpha(alpha1, csfSharpening)
+          : tmp<volScalarField>(alpha1)
+        );
+        surfaceTensionForce =
+            sigmaConst
+           *sprayGranule::faceCurvature
+            (
+                alpha1, curvatureSmoothing, csfCurvature
+            )
+           *fvc::snGrad(tAlphaF());
+    }
+    else
+    {
+        surfaceTensionForce = mixture.surfaceTensionForce();
+    }
 }
