@@ -6,6 +6,10 @@
 //    reaches the faces (interfaceCurvature.H, validation/surfaceTension);
 //  - csfSharpening c: the force acts on alpha sharpened to
 //    (alpha - c/2)/(1 - c), 0 <= c < 1 (Raeini et al. 2012's SSF);
+//  - surfaceTensionNetForce removed|kept: removed (the default) takes the
+//    net force and torque the discrete CSF exerts on the fluid out as a
+//    rigid acceleration of the liquid (rigidLiquidCorrection.H): on a
+//    ragged surface they drifted the granules (validation/surfaceTension).
 // All but interFoam's own need a constant sigma (sigmaConst,
 // createTimeStepLimits.H).
 const label curvatureSmoothing
@@ -31,6 +35,13 @@ const scalar csfSharpening
         mixture, "csfSharpening", 0, 0, true, 1, false,
         "0 <= csfSharpening < 1 (0: alpha itself)"
     )
+);
+const bool removeNetSurfaceForce
+(
+    sprayGranule::readChoiceOrDefault
+    (
+        mixture, "surfaceTensionNetForce", {"removed", "kept"}, "removed"
+    ) == "removed"
 );
 // interFoam's own CSF unless one of ours is asked for
 const bool ownCsf
@@ -60,7 +71,8 @@ else
 {
     Info<< "interfaceProperties (interFoam's)";
 }
-Info<< endl;
+Info<< "; net force and torque "
+    << (removeNetSurfaceForce ? "removed (rigid liquid)" : "kept") << endl;
 
 surfaceScalarField surfaceTensionForce
 (
@@ -68,3 +80,5 @@ surfaceScalarField surfaceTensionForce
     mixture.surfaceTensionForce()
 );
 
+// CPU time [s] of the surface-tension force over the run (its cost)
+scalar surfaceTensionCpu = 0;

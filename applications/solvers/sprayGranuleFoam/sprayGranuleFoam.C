@@ -37,6 +37,7 @@ Description
 #include "sprayGranuleCloud.H"
 #include "evaporationModel.H"
 #include "interfaceCurvature.H"
+#include "rigidLiquidCorrection.H"
 #include "massWeightedSpread.H"
 #include "couplingTorque.H"
 #include "checkInjectionPositions.H"
