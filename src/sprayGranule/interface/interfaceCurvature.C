@@ -7,6 +7,7 @@
 
 #include "interfaceCurvature.H"
 #include "interfaceDistance.H"
+#include "workField.H"
 #include "fvc.H"
 #include "surfaceInterpolate.H"
 

@@ -29,7 +29,6 @@ SourceFiles
 #define sprayGranuleInterfaceDistance_H
 
 #include "volFields.H"
-#include "zeroGradientFvPatchFields.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -37,34 +36,6 @@ namespace Foam
 {
 namespace sprayGranule
 {
-
-//- A work field of zeros [dims]: not read, written or registered, zero
-//  gradient at walls, the neighbours' values across coupled patches once
-//  its boundary conditions are corrected
-template<class Type>
-inline tmp<GeometricField<Type, fvPatchField, volMesh>> workField
-(
-    const fvMesh& mesh,
-    const word& name,
-    const dimensionSet& dims
-)
-{
-    return tmp<GeometricField<Type, fvPatchField, volMesh>>::New
-    (
-        IOobject
-        (
-            name,
-            mesh.time().timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
-        mesh,
-        dimensioned<Type>(dims, Zero),
-        zeroGradientFvPatchField<Type>::typeName
-    );
-}
 
 //- Signed distance D [m] to the alpha = 0.5 surface (positive in the
 //  liquid) in the cells within nLayers of it. layer gets each cell's layer

@@ -6,6 +6,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "rigidLiquidCorrection.H"
+#include "workField.H"
 #include "fvc.H"
 #include "surfaceInterpolate.H"
 #include "processorCyclicFvPatch.H"
@@ -35,15 +36,7 @@ tmp<surfaceScalarField> rigidForce
     (
         new surfaceScalarField
         (
-            IOobject
-            (
-                "rigidLiquidForce",
-                mesh.time().timeName(),
-                mesh,
-                IOobject::NO_READ,
-                IOobject::NO_WRITE,
-                false
-            ),
+            sprayGranule::workObject(mesh, "rigidLiquidForce"),
             mesh,
             dimensionedScalar(dims, Zero)
         )
