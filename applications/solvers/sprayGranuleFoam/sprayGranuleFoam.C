@@ -41,6 +41,7 @@ Description
 #include "cloudCoupling.H"
 #include "stabilityChecks.H"
 #include "granuleMotion.H"
+#include "rigidLiquidCorrection.H"
 #include "checkInjectionPositions.H"
 #include "checkedRead.H"
 #include <chrono>
