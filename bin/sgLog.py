@@ -19,6 +19,9 @@ fields(line): the figures one line gives, by key ({} for any other line):
     Pfluid, Pparticles, Ptotal  'Momentum: fluid (...) particles (...) total (...)'
     Lfluid, Lparticles, Ltotal, Lscale   'Angular momentum: ... scale <s>'
     dry                         '... the granule is dry ...'
+    drift, spin, rmsSpeed, rmsResidual, p99Speed, maxSpeed
+                                'Granule motion: N ..., drift <m/s>, spin <rad/s>, ...'
+                                (controlDict motionReport)
 values(path, key): every value of one key, line by line.
 read(path, need): one row per time step ('Time = ' starts one): the fields
 of its lines (alpha: min and max over them, added: summed, a repeated
@@ -111,6 +114,12 @@ def _fields(line):
         return {"added": int(w[1])}
     if "the granule is dry" in line:
         return {"dry": 1}
+    if line.startswith("Granule motion:"):
+        m = re.search(r"drift " + NUM + r" m/s, spin " + NUM + r" rad/s, rms speed " + NUM
+                      + r" m/s, rms residual " + NUM + r" m/s, p99 speed " + NUM
+                      + r" m/s, max speed " + NUM, line)
+        return dict(zip(("drift", "spin", "rmsSpeed", "rmsResidual", "p99Speed", "maxSpeed"),
+                        map(float, m.groups()))) if m else {}
     if line.startswith("Momentum: fluid"):
         m = re.match(r"Momentum: fluid " + VEC + " particles " + VEC + " total " + VEC, line)
         return {"Pfluid": _vec(m, 0), "Pparticles": _vec(m, 1), "Ptotal": _vec(m, 2)} if m else {}

@@ -135,6 +135,21 @@ Foam::GranularCollision<CloudType>::GranularCollision
         }
     }
 
+    // The hold gives back what a liquid driven by the reactions would take
+    if
+    (
+        dem_.holdsRigidMotion()
+     && owner.solution().coupled()
+     && !cloudCouplingCoeffs(owner.particleProperties()).none
+    )
+    {
+        FatalIOErrorInFunction(this->coeffDict())
+            << "Entry 'rigidMotion' = held in dictionary "
+            << this->coeffDict().name() << " needs the reactions held by"
+            << " the drop's frame: coupling { deposition none; } in "
+            << owner.particleProperties().name() << exit(FatalIOError);
+    }
+
     Info<< typeName << ": cohesion (eq. 9) on "
         << (
                coeffs_.cohesionAreaMaximum()
@@ -143,6 +158,7 @@ Foam::GranularCollision<CloudType>::GranularCollision
              : "the present intersection (cohesionArea current)"
            )
         << ", drag share " << (dragConservative_ ? "conservative" : "stock")
+        << ", rigid motion " << (dem_.holdsRigidMotion() ? "held" : "free")
         << endl;
 }
 

@@ -190,6 +190,14 @@ Foam::GranularCollision<CloudType>::gather(CloudType& cloud)
     // velocity leaves the particles' frozen fluid force
     const auto* dragPtr = findFrameDrag();
     const bool body = dragPtr && cloud.solution().coupled();
+    if (body && dragPtr->body().valid() && dem_.holdsRigidMotion())
+    {
+        FatalIOErrorInFunction(this->coeffDict())
+            << "Entry 'rigidMotion' = held in dictionary "
+            << this->coeffDict().name() << " and liquidFrameDrag's frame"
+            << " body exclude each other (the body takes the particles'"
+            << " momentum): use frame fixed" << exit(FatalIOError);
+    }
     dem_.setLiquidBody(body ? dragPtr->body() : liquidBody());
 
     List<parcelType*> parcels(n);

@@ -54,11 +54,25 @@ Foam::demIntegrator::demIntegrator
             "optional: no such cap)"
         )
     ),
+    holdRigidMotion_
+    (
+        sprayGranule::readChoiceOrDefault
+        (
+            dict, "rigidMotion", wordList({"free", "held"}), "free"
+        ) == "held"
+    ),
     vnMax_(0),
     vParticleMax_(0),
     bodyActive_(false),
     walls_(mesh, dict)
 {
+    if (holdRigidMotion_ && walls_.size())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'rigidMotion' = held in dictionary " << dict.name()
+            << " needs 'walls none': the walls' forces on the particles"
+            << " would be given back" << exit(FatalIOError);
+    }
     if (maxSubSteps_ < minSubSteps_)
     {
         FatalIOErrorInFunction(dict)
@@ -82,6 +96,7 @@ Foam::demIntegrator::demIntegrator
     minSubSteps_(d.minSubSteps_),
     maxSubSteps_(d.maxSubSteps_),
     rayleighFraction_(d.rayleighFraction_),
+    holdRigidMotion_(d.holdRigidMotion_),
     vnMax_(d.vnMax_),
     vParticleMax_(0),
     bodyActive_(false),
@@ -445,7 +460,7 @@ std::size_t Foam::demIntegrator::memoryBytes() const
       + halo_.memoryBytes() + walls_.memoryBytes() + surface_.memoryBytes()
       + demMemory::bytes(kickF_) + demMemory::bytes(kickV_)
       + demMemory::bytes(kickT_) + demMemory::bytes(kickA_)
-      + demMemory::bytes(kickB_);
+      + demMemory::bytes(kickB_) + demMemory::bytes(momenta_);
 }
 
 
@@ -521,6 +536,18 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
         }
         vParticleMax_ = sqrt(v2);
     }
+
+    // The rigid motion to hold (rigidMotion held)
+    const auto rigidMotion = [&]()
+    {
+        momenta_.setSize(n);
+        for (label i = 0; i < n; ++i)
+        {
+            momenta_[i] = p.v[i]/p.invM[i];
+        }
+        return rigidShare(p.x, p.invM, momenta_, n);
+    };
+    const rigidShare rigid0(holdRigidMotion_ ? rigidMotion() : rigidShare());
 
     label nContacts = 0;
     label nSub = 0;
@@ -656,6 +683,16 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
                 );
                 p.J[i] += dJ;
                 p.K[i] += p.x[i] ^ dJ;
+            }
+        }
+        if (holdRigidMotion_)
+        {
+            const rigidShare rigid(rigidMotion());
+            v2Max = 0;
+            for (label i = 0; i < n; ++i)
+            {
+                p.v[i] -= rigid.at(p.x[i]) - rigid0.at(p.x[i]);
+                v2Max = max(v2Max, magSqr(p.v[i]));
             }
         }
         vParticleMax_ = sqrt(v2Max);

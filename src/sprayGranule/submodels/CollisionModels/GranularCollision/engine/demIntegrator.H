@@ -41,6 +41,21 @@ Description
     The first half-step uses the contact forces of the last sub-step
     before (the parcels' f and torque), as the stock leapfrog does.
 
+    rigidMotion held (keyword of the engine's coefficients; default free):
+    after every sub-step the particles' rigid motion (centre-of-mass
+    velocity and rigid angular velocity, rigidShare.H) is set back to what
+    it was at the start of the fluid step, so that the fluid forces only
+    move the particles against each other. Why: a drop is force-free, and
+    with the particles' reactions held by its frame (coupling { deposition
+    none; }) the liquid stands still; the particles' total momentum and
+    angular momentum must then stay what they were. Without the hold the
+    forces of a VoF surface a few cells across (which do not sum to zero)
+    and the drag of the wet particles against the resting liquid (which
+    takes momentum from the wet particles' internal motion only) drift
+    and spin the granule as a whole (validation/couplingArtefacts). Needs
+    deposition none, walls none and no liquid body (liquidFrameDrag frame
+    body): each would take momentum the hold gives back.
+
     A pair across processors is evaluated on both sides in the same order
     (I = the smaller identity) from the same numbers, so both sides carry
     the same history bit for bit and the forces are exactly opposite. The
@@ -56,6 +71,7 @@ SourceFiles
 #define demIntegrator_H
 
 #include "demParticles.H"
+#include "rigidShare.H"
 #include "verletList.H"
 #include "particleHalo.H"
 #include "wallPlanes.H"
@@ -117,6 +133,13 @@ private:
 
         //- Largest sub-step as a fraction of the Rayleigh time (adaptive)
         scalar rayleighFraction_;
+
+        //- The particles' rigid motion held at its start of the fluid step
+        //  (rigidMotion held)
+        bool holdRigidMotion_;
+
+        //- Work list of the particles' momenta for the hold
+        DynamicList<vector> momenta_;
 
         //- Largest relative normal speed of the list's approaching or
         //  touching pairs at the last evaluation [m/s]
@@ -289,6 +312,12 @@ public:
             bool bodyActive() const
             {
                 return bodyActive_;
+            }
+
+            //- Is the particles' rigid motion held (rigidMotion held)?
+            bool holdsRigidMotion() const
+            {
+                return holdRigidMotion_;
             }
 
             //- Set the skin from the largest diameter if not given
