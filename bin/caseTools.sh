@@ -24,6 +24,19 @@ sgMeshDrop() {
         && setAlphaField > log.setAlphaField 2>&1)
 }
 
+# sgEq11Coupling CASE: the singleGranule tutorial's cloud with the paper's
+# two-way coupling instead of the tutorial's drop frame: the reactions
+# deposited in the fluid (coupling deposition massWeighted), the particles'
+# rigid motion free, the Stokes drag against the fluid (stokesDrag, the
+# mixture's viscosity) instead of liquidFrameDrag (validation/momentum)
+sgEq11Coupling() {
+    local k="$1/constant/kinematicCloudProperties"
+    foamDictionary -entry coupling.deposition -set massWeighted "$k" > /dev/null \
+    && foamDictionary -entry subModels.granularCollisionCoeffs.rigidMotion -set free "$k" > /dev/null \
+    && foamDictionary -entry subModels.particleForces.liquidFrameDrag -remove "$k" > /dev/null \
+    && foamDictionary -entry subModels.particleForces.stokesDrag -add "" "$k" > /dev/null
+}
+
 # sgGranuleCase CASE [OPTION ...]: the 200 um test granule of the
 # validation folders: tutorials/singleGranule shrunk to a drop of radius
 # 100 um at the centre of a 0.4 mm box of 12^3 cells (the tutorial's 33 um

@@ -26,6 +26,15 @@ mass, U_s the surface speed, mu_d the drag viscosity, F_cap = pi r sigma
   relaxation time (overdamped 3 mu_d r/sigma, else the period
   2 pi sqrt(m/(2 pi sigma))).
 - omega_i l/sigma (fig. 10, l the granule diameter, taken as 0.8 of the drop's).
+- e_snap: the restitution coefficient of eq. 7-8's contact (gamma) at the
+  speed the capillary force gives a particle against the drag (or, drag off,
+  the speed of the capillary well's energy); a wet collision at St < 10
+  does not rebound (lubrication), so e_snap should be small.
+- Lambda_dry = W_bond / U_load: the work to pull a dry bond (omega_o) apart
+  against the elastic energy a contact stores under one capillary pull.
+  Below 1 a dried shell springs apart when the surface that pressed it
+  has passed (present area; with the largest area the bond keeps the area
+  of its load, W = omega A(h_load) h_load).
 
 Every figure comes from the parameters below; nothing is fitted.
 """
@@ -49,7 +58,40 @@ rBar = r/2
 Fcap0 = math.pi*r*sigma0*(1 + math.cos(theta))
 
 
-def groups(mu_d, dc, E, omega, sigma_factor=1.0, area='current'):
+def restitution(gamma, E, v0):
+    """Restitution of two equal particles at approach speed v0 (Hertz + eq. 8)"""
+    Es = E/(2*(1 - nu_p**2))
+    kh = 4.0/3.0*Es*math.sqrt(rBar)
+    me = m/2
+    h, v = 0.0, v0
+    dt = 2e-3*(me**2/(rBar*Es**2*v0))**0.2
+    while True:
+        a = (-kh*max(h, 0)**1.5 - gamma*math.sqrt(rBar*max(h, 0))*v)/me
+        v += a*dt
+        h += v*dt
+        if h < 0:
+            return max(0.0, -v/v0)
+        if v < 0 and abs(v) < 1e-6*v0 and h > 0:
+            return 0.0
+
+
+def dry_bond_ratio(E, omega_o, Fcap, area):
+    """Lambda_dry: pull-off work of a dry bond / elastic energy under Fcap"""
+    Es = E/(2*(1 - nu_p**2))
+    kh = 4.0/3.0*Es*math.sqrt(rBar)
+    h_load = (Fcap/kh)**(2.0/3.0)
+    U_load = 0.4*kh*h_load**2.5
+    if area == 'current':
+        # net attraction 2 pi rBar omega h - kh h^1.5 between 0 and h_eq
+        h_eq = (2*math.pi*rBar*omega_o/kh)**2
+        W = math.pi*rBar*omega_o*h_eq**2 - 0.4*kh*h_eq**2.5
+    else:
+        W = omega_o*2*math.pi*rBar*h_load*h_load
+    return W/U_load
+
+
+def groups(mu_d, dc, E, omega, sigma_factor=1.0, area='current', gamma=5.0,
+           omega_o=150e3):
     sigma = sigma0*sigma_factor
     Fcap = math.pi*r*sigma*(1 + math.cos(theta))
     Ebar = E/(1 - nu_p**2)
@@ -69,11 +111,14 @@ def groups(mu_d, dc, E, omega, sigma_factor=1.0, area='current'):
         h_load = (3*Fcap/(2*Ebar*math.sqrt(rBar)))**(2.0/3.0)
         F_bond = omega*2*math.pi*rBar*h_load
     l = 0.8*2*R0
+    v_snap = Fcap/(6*math.pi*mu_d*r) if mu_d > 0 else math.sqrt(Fcap*r/m)
     return {
         'U_s [mm/s]': 1e3*Us, 't_dry [ms]': 1e3*t_dry, 'Pi_v': Pi_v,
         'zeta': zeta, 'St': (1/(2*zeta) if zeta > 0 else float('inf')),
         'Gamma': F_bond/Fcap, 'h_eq/r': h_eq/r,
         't_dry/t_snap': t_dry/t_snap, 'omega_i l/sigma': omega*l/sigma,
+        'e_snap': restitution(gamma, E, min(v_snap, 1.0)),
+        'Lambda_dry': dry_bond_ratio(E, omega_o, Fcap, area),
     }
 
 
@@ -87,10 +132,10 @@ def row(name, g):
 
 def main(argv):
     cases = [
-        # name, mu_d, dc, E, omega_i, sigma factor, area
-        ('paper, Table 1, water at 150 degC (drag off)', 0.0, dc_real, 1e7, 75e3, 1, 'current'),
-        ('same with the suspension\'s Stokes drag (mu = 0.1 Pa s)', 0.1, dc_real, 1e7, 75e3, 1, 'current'),
-        ('tutorial before (drag of the mixture, dc 150, maximum area)', 0.1, 150, 1e7, 75e3, 1, 'maximum'),
+        # name, mu_d, dc, E, omega_i, sigma factor, area, gamma
+        ('paper, Table 1, water at 150 degC (drag off)', 0.0, dc_real, 1e7, 75e3, 1, 'current', 5),
+        ('same with the suspension\'s Stokes drag (mu = 0.1 Pa s)', 0.1, dc_real, 1e7, 75e3, 1, 'current', 5),
+        ('tutorial before (drag of the mixture, dc 150, maximum area)', 0.1, 150, 1e7, 75e3, 1, 'maximum', 5),
     ]
     cases += [tuple(c) for c in CHOSEN]
     keys = list(groups(0.1, 150, 1e7, 75e3).keys())
@@ -112,10 +157,13 @@ def main(argv):
 CHOSEN_MU = 6.5e-3
 CHOSEN_DC = 150.0
 CHOSEN_E = 1e7
+CHOSEN_GAMMA = 20.0
 CHOSEN = [
-    ('chosen, sigma0', CHOSEN_MU, CHOSEN_DC, CHOSEN_E, 75e3, 1, 'current'),
-    ('chosen, sigma0/10', CHOSEN_MU, CHOSEN_DC, CHOSEN_E, 75e3, 0.1, 'current'),
-    ('chosen, 10 sigma0', CHOSEN_MU, CHOSEN_DC, CHOSEN_E, 75e3, 10, 'current'),
+    ('chosen, sigma0', CHOSEN_MU, CHOSEN_DC, CHOSEN_E, 75e3, 1, 'current', CHOSEN_GAMMA),
+    ('chosen, sigma0/10', CHOSEN_MU, CHOSEN_DC, CHOSEN_E, 75e3, 0.1, 'current', CHOSEN_GAMMA),
+    ('chosen, 10 sigma0', CHOSEN_MU, CHOSEN_DC, CHOSEN_E, 75e3, 10, 'current', CHOSEN_GAMMA),
+    ('chosen, sigma0, cohesionArea maximum', CHOSEN_MU, CHOSEN_DC, CHOSEN_E, 75e3, 1, 'maximum',
+     CHOSEN_GAMMA),
 ]
 
 if __name__ == '__main__':

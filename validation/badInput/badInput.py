@@ -94,6 +94,8 @@ def setup_engine_walls(case):
     coeffs = contact_dict(case, gc)
     foam_dict(case, KCP, "-entry", gc + ".walls", "-set", "planes")
     foam_dict(case, KCP, "-entry", gc + ".wallCoeffs", "-set", coeffs)
+    # walls take momentum: the tutorial's hold of the rigid motion excludes them
+    foam_dict(case, KCP, "-entry", gc + ".rigidMotion", "-set", "free")
 
 
 def setup_surface_temperature(case):
