@@ -12,6 +12,8 @@
 # every WRITEINTERVAL (time steps with WRITECONTROL timeStep, the default;
 # seconds with adjustableRunTime) to 17 digits (ASCII: the records stay
 # readable)
+# (the steps of the restart suite are counted at the capillary step of
+# maxCapillaryCo 1: the tutorial's larger steps would end the run first)
 rsCase() {
     local c="$1" model="$2" wi="$3" end="$4" wc="${5:-timeStep}"
     sgGranuleCase "$c" \
@@ -20,6 +22,8 @@ rsCase() {
         -set system/controlDict endTime "$end" \
         -set system/controlDict writePrecision 17 \
         -set system/controlDict writeFormat ascii \
+        -set system/controlDict maxCapillaryCo 1 \
+        -set system/controlDict maxDeltaT 2e-5 \
         -set constant/kinematicCloudProperties subModels.collisionModel "$model"
 }
 
@@ -146,14 +150,21 @@ rsSuite() {
     local w="$1" n1="$2" n2="$3" end="$4" st=0 t1 t2
 
     # 1. Serial, both DEM paths: uninterrupted and restarted. The engine
-    # runs the tutorial's cohesionArea maximum (each contact's largest
+    # runs cohesionArea maximum (each contact's largest
     # overlap rides in its collision record next to the tangential
-    # history) and, as granularCollisionCurrentArea, the present area
+    # history) with the sub-cycle choice and, as granularCollisionCurrentArea,
+    # the tutorial's present area and adaptive sub-steps
     local m
     for m in granularCollision granularCollisionCurrentArea pairCollision; do
         RS_RUNTIME=0
         rsCase "$w/serial_$m" "${m%CurrentArea}" 5 "$end"
-        if [ "$m" = granularCollisionCurrentArea ]; then
+        if [ "$m" = granularCollision ]; then
+            # with the sub-cycle choice and its memory (not adaptive)
+            sgSet "$w/serial_$m" constant/kinematicCloudProperties \
+                subModels.granularCollisionCoeffs.cohesionArea maximum
+            sgSet "$w/serial_$m" constant/kinematicCloudProperties \
+                subModels.granularCollisionCoeffs.adaptiveSubSteps false
+        elif [ "$m" = granularCollisionCurrentArea ]; then
             sgSet "$w/serial_$m" constant/kinematicCloudProperties \
                 subModels.granularCollisionCoeffs.cohesionArea current
         fi
@@ -162,8 +173,11 @@ rsSuite() {
         [ -n "$t1" ] && [ -n "$t2" ] || { sgVerdict serial_$m 0 "no time directory at steps $n1/$n2"; st=1; continue; }
         rsFork "$w/serial_$m" "$w/serial_${m}_restart" "$t1"
         rsTimed rsRun "$w/serial_${m}_restart" 1 log.sprayGranuleFoam
-        grep -q "restarted the sub-cycle memory" "$w/serial_${m}_restart/log.sprayGranuleFoam"
-        sgVerdict serial_${m}_memory $(( $? == 0 )) "the restart read the sub-cycle memory back" || st=1
+        # the adaptive sub-steps (the tutorial's) keep no sub-cycle memory
+        if [ "$m" != granularCollisionCurrentArea ]; then
+            grep -q "restarted the sub-cycle memory" "$w/serial_${m}_restart/log.sprayGranuleFoam"
+            sgVerdict serial_${m}_memory $(( $? == 0 )) "the restart read the sub-cycle memory back" || st=1
+        fi
         RS_INFO="$(rsStockInfo $m)" rsCompare "restart_serial_$m" "$w/serial_$m" "$w/serial_${m}_restart" "$t2" 1e-10 1e-8 \
             || st=1
     done
