@@ -5,20 +5,10 @@
 
 Description
     Signed distance to the alpha = 0.5 surface in a band of cells around it,
-    for the surface-tension curvature (interfaceCurvature.H).
-
-    Layer 0: the cells on either side of a face the 0.5 level crosses. With
-    alpha linear between the two centres the surface cuts the face's
-    centre-to-centre line at the fraction s = (0.5 - alpha_C)/(alpha_N -
-    alpha_C); with the face normal n = unit(grad alpha_C + grad alpha_N)
-    the distance of C is -s (x_N - x_C).n, averaged over C's crossings
-    (with n), so that the result does not depend on the face order.
-    Layers 1..nLayers: D_C = D_N + (x_C - x_N).n_N averaged over the
-    neighbours already set, n_C their normalised mean normal (grad alpha
-    vanishes a few cells from a sharp surface, so the normal travels with
-    the distance). The same construction as the capillary force's
-    depth field (CapillaryForce::updateDepthField), kept separate here
-    while that one moves.
+    for the surface-tension curvature (interfaceCurvature.H): distanceBand.H
+    with the mean of a cell's crossings (a symmetric drop stays symmetric),
+    bounded beyond the band. extendField carries a cell field out of the
+    band layer by layer.
 
 SourceFiles
     interfaceDistance.C

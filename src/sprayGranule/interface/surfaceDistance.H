@@ -8,16 +8,11 @@ Function
 
 Description
     The signed distance [m] to the alpha = 0.5 surface of a VoF field,
-    positive in the liquid (alpha = 1), reconstructed in the cells near the
-    surface: in the cells on either side of a face the surface crosses, the
-    distance along the normal to the crossing point (alpha linear between
-    the two centres, the normal from grad(alpha) of the two cells); in the
-    next nLayers layers by extrapolation along the normal of the layer they
-    grow from (grad(alpha) vanishes a few cells from a sharp surface),
-    averaged over the neighbours already set. Elsewhere +-GREAT by phase.
-    Coupled (processor) patches take part; walls and other plain patches
-    take the cell value (zero gradient), so that point values continue the
-    distance.
+    positive in the liquid (alpha = 1), in the cells near the surface
+    (distanceBand.H with the nearest of a cell's crossings) and nLayers
+    layers beyond; elsewhere +-GREAT by phase. Walls and other plain
+    patches take the cell value (zero gradient), so that point values
+    continue the distance.
 
     A distance is linear across a flat surface, so its tet-linear
     (cellPoint) interpolant is exact there: the capillary force of eq. 14
