@@ -35,8 +35,10 @@ WO2 = 150e3      # omega_o of section 3.2
 def read_params(c):
     p = {}
     for line in open(os.path.join(c, "params")):
-        k, v = line.split(None, 1)
-        v = v.strip()
+        w = line.split(None, 1)
+        if not w:
+            continue
+        k, v = w[0], (w[1].strip() if len(w) > 1 else "")
         try:
             p[k] = float(v)
         except ValueError:
@@ -136,7 +138,11 @@ def main():
     quick = "--quick" in sys.argv
     gs = [granule(os.path.dirname(f)) for f in sorted(glob.glob(os.path.join(work, "*", "done")))]
     gs.sort(key=lambda g: (g["omegaO"], g["sigmaFactor"], g["ratio"], g["seed"]))
-    main_gs = [g for g in gs if g["seed"] == 1]
+    for g in gs:
+        g.setdefault("variant", "")
+        if not isinstance(g["variant"], str):
+            g["variant"] = "%g" % g["variant"]
+    main_gs = [g for g in gs if g["seed"] == 1 and not g["variant"]]
     if not gs:
         sgResults.Results(None).verdict("paperStudies", False, "no granule in %s" % work)
         return 1
@@ -192,6 +198,16 @@ def main():
     ratios = sorted({g["ratio"] for g in main_gs})
     sfs = sorted({g["sigmaFactor"] for g in main_gs})
 
+    # the run-to-run scatter: a granule packed from another seed against seed 1
+    scatter = {"packing": 0.0, "packingPeak": 0.0, "packingCluster": 0.0}
+    for g in gs:
+        if g["seed"] == 1 or g["variant"]:
+            continue
+        for m in main_gs:
+            if m["name"] == g["name"].rsplit("_seed", 1)[0]:
+                for key in scatter:
+                    scatter[key] = max(scatter[key], abs(g[key] - m[key]))
+
     def trends(key, info):
         """The paper's findings on the density 'key' ('packing': the dry
         granule, targets; 'packingPeak': the densest state while drying, and
@@ -203,7 +219,10 @@ def main():
             gg = sel(wo, 1.0)
             if len(gg) >= 2:
                 a, b, r2 = linfit([g["ratio"] for g in gg], [g[key] for g in gg])
-                target("slopePackingVsRatio_wo%g%s" % (wo / 1e3, sfx), a, 0, "<", "per unit ratio", rt(gg),
+                # falling by more than twice the seed scatter over the ratios
+                margin = -2*scatter[key]/max(max(g["ratio"] for g in gg) - min(g["ratio"] for g in gg), 1e-12)
+                target("slopePackingVsRatio_wo%g%s" % (wo / 1e3, sfx), a, margin, "<",
+                       "per unit ratio (target: 2 seed scatters %.3g over the ratios)" % (2*scatter[key]), rt(gg),
                        info=info or ("not robust on granules this small (README, Quick test)"
                                      if quick else ""))
                 res.row("slopePackingVsRatio_wo%g_R2%s" % (wo / 1e3, sfx), r2, "", "-", rt(gg))
@@ -261,6 +280,49 @@ def main():
         res.row("logFitR2_lDrop%s" % sfx, r22, "", "-", rt(main_gs))
         return (a, b, r2)
 
+    # --- issue 14's morphology targets at omega_o = 150, sigma0 (the paper's
+    # size; on the test granule reported only)
+    small = "the paper's morphology is a target at its size, not on the test granule" if quick else ""
+    g150 = {g["ratio"]: g for g in sel(WO2, 1.0)}
+    if 0.0 in g150 and 1.0 in g150:
+        g0, g1 = g150[0.0], g150[1.0]
+        target("coreOverOuter_wo150_r0", g0["coreRadius"] / g0["outerRadius"], 0.3, "<",
+               "core radius / outer radius (no porous core)", g0["runtime"], info=small)
+        target("coreOverOuter_wo150_r1", g1["coreRadius"] / g1["outerRadius"], 0.3, ">=",
+               "core radius / outer radius (a porous core)", g1["runtime"], info=small)
+        target("packing_r0_minus_r1_wo150", g0["packing"] - g1["packing"], 0, ">",
+               "packing density, ratio 0 - ratio 1 (the dense granule the denser)",
+               g0["runtime"] + g1["runtime"], info=small)
+    worst = min(main_gs, key=lambda g: g["nCluster"] / max(g["nParticles"], 1))
+    target("largestClusterFractionMin", worst["nCluster"] / max(worst["nParticles"], 1), 0.95, ">=",
+           "of the particles in the largest cluster when dry (%s)" % worst["name"], rt(main_gs), info=small)
+    # omega_o matters less than omega_i: the spread over omega_o at omega_i
+    # = 0 (ratio 0: the same wet network) against the spread over omega_i
+    # at omega_o = 150
+    r0 = [g for g in main_gs if g["ratio"] == 0 and abs(g["sigmaFactor"] - 1) < 1e-3]
+    wi = sel(WO2, 1.0)
+    if len(r0) >= 2 and len(wi) >= 2:
+        sO = max(g["packing"] for g in r0) - min(g["packing"] for g in r0)
+        sI = max(g["packing"] for g in wi) - min(g["packing"] for g in wi)
+        target("spreadOverOmegaO_minus_spreadOverOmegaI", sO - sI, 0, "<",
+               "packing spread over omega_o at omega_i = 0 (%.3g) - over omega_i at omega_o = 150 (%.3g)"
+               % (sO, sI), rt(r0 + wi))
+    # cohesionArea maximum (a documented model extension) at the key points
+    for g in gs:
+        if g["variant"] != "maximum":
+            continue
+        base = g["name"].rsplit("_maximum", 1)[0]
+        for m in main_gs:
+            if m["name"] == base:
+                res.info("maximumArea_%s" % base, g["packing"],
+                         "packing %.4g (cluster %d of %d, core/outer %.2f) with cohesionArea maximum, "
+                         "%.4g (cluster %d, core/outer %.2f) with current"
+                         % (g["packing"], g["nCluster"], g["nParticles"],
+                            g["coreRadius"] / g["outerRadius"], m["packing"], m["nCluster"],
+                            m["coreRadius"] / m["outerRadius"]),
+                         "a model extension reported beside the paper's law (issue 14, item 4)",
+                         "-", g["runtime"])
+
     fit = trends("packing", "")
     fitPeak = trends("packingPeak", "the densest state while drying: reported, the paper's "
                      "targets are on the dry granule")
@@ -268,7 +330,7 @@ def main():
            "targets are on the hull of all particles")
     # run-to-run scatter: a granule packed from another seed against seed 1
     for g in gs:
-        if g["seed"] == 1:
+        if g["seed"] == 1 or g["variant"]:
             continue
         for m in main_gs:
             if m["name"] == g["name"].rsplit("_seed", 1)[0]:

@@ -35,15 +35,15 @@ Peak memory: VmHWM of every rank, summed (the driver reads
 
 Writes results.csv (quantity,value,target,unit,runtime_s, through the
 validation kit bin/sgResults.py), prints PASS/FAIL per target
-(engine/LIGGGHTS >= 1.0 on the packed phase serial, >= 0.8 per core on 2
+(engine/LIGGGHTS >= 1.5 on the packed phase serial, >= 1.5 per core on 2
 ranks, engine/stock >= 20) and exits non-zero on a miss.
 
 --quick (demBed/Alltest): the ratios measured side by side on short runs
 (QUICK_STEPS per segment, QUICK_STOCK_STEPS of the stock run), serial only,
 without the adaptive run, in a few seconds of CPU: engine/stock on the
 collapse (>= 20), and engine/LIGGGHTS over both short segments (the bed is
-still falling: the packed phase needs the full runs) against the packed
-phase's target (>= 1).
+still falling: the packed phase needs the full runs) against 1, a guard
+that the engine is not slower (the issue's 1.5 is the full run's).
 """
 import argparse
 import os
@@ -78,8 +78,11 @@ ADAPTIVE = dict(minSubSteps=10, maxSubSteps=1000, rayleighFraction=0.3,
 
 TOL_PACKING = 0.01  # relative change of the final packing density
 
-TARGET_LIGGGHTS = 1.0
-TARGET_LIGGGHTS_2 = 0.8     # per core on 2 ranks
+TARGET_LIGGGHTS = 1.5     # issue 16: engine >= 1.5x LIGGGHTS per core, packed
+TARGET_LIGGGHTS_2 = 1.5   # the same per core on 2 ranks
+# --quick (Alltest): the engine not slower than LIGGGHTS on the early bed, a
+# guard against a regression; the issue's 1.5 is the full benchmark's
+QUICK_TARGET_LIGGGHTS = 1.0
 MPIRUN = ["mpirun", "--allow-run-as-root", "--mca", "mpi_yield_when_idle",
           "1", "-np", "2"]
 TARGET_STOCK = 20.0
@@ -346,11 +349,11 @@ def main():
         # segments, against the packed phase's target
         both = lambda r: 2/(1/r["collapse"] + 1/r["packed"])
         rEarly = both(e)/both(lg)
-        out("ratio_engine_liggghts_early", rEarly, ">= %g" % TARGET_LIGGGHTS, "-",
-            e["wall"] + lg["wall"], rEarly >= TARGET_LIGGGHTS,
+        out("ratio_engine_liggghts_early", rEarly, ">= %g" % QUICK_TARGET_LIGGGHTS, "-",
+            e["wall"] + lg["wall"], rEarly >= QUICK_TARGET_LIGGGHTS,
             "engine/LIGGGHTS over the first %d steps of the collapse, serial: "
             "%.3g (target >= %g; LIGGGHTS %s)"
-            % (2*NSTEPS, rEarly, TARGET_LIGGGHTS, lgSource))
+            % (2*NSTEPS, rEarly, QUICK_TARGET_LIGGGHTS, lgSource))
     else:
         out("ratio_engine_liggghts_packed", rEL, ">= %g" % TARGET_LIGGGHTS, "-",
             e["wall"] + lg["wall"], rEL >= TARGET_LIGGGHTS,
