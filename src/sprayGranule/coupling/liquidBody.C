@@ -19,6 +19,36 @@ Foam::liquidBody::liquidBody()
 {}
 
 
+Foam::tmp<Foam::scalarField> Foam::liquidBody::setMassProperties
+(
+    const volScalarField& alpha,
+    const scalar rhoL
+)
+{
+    const fvMesh& mesh = alpha.mesh();
+    const scalarField& V = mesh.V().field();
+    const vectorField& C = mesh.C().primitiveField();
+    tmp<scalarField> tm
+    (
+        new scalarField
+        (
+            rhoL*min(max(alpha.primitiveField(), scalar(0)), scalar(1))*V
+        )
+    );
+    const scalarField& m = tm();
+
+    M_ = gSum(m);
+    if (M_ <= VSMALL)
+    {
+        return tmp<scalarField>(new scalarField());
+    }
+    X_ = gSum(m*C)/M_;
+    const vectorField r(C - X_);
+    I_ = gSum(m*(magSqr(r)*symmTensor::I - sqr(r)));
+    return tm;
+}
+
+
 Foam::liquidBody::liquidBody
 (
     const volScalarField& alpha,
@@ -28,21 +58,14 @@ Foam::liquidBody::liquidBody
 :
     liquidBody()
 {
-    const fvMesh& mesh = alpha.mesh();
-    const scalarField& V = mesh.V().field();
-    const vectorField& C = mesh.C().primitiveField();
-    const scalarField m(rhoL*min(max(alpha.primitiveField(), scalar(0)), scalar(1))*V);
-
-    M_ = gSum(m);
+    const tmp<scalarField> tm(setMassProperties(alpha, rhoL));
     if (M_ <= VSMALL)
     {
         return;
     }
-    X_ = gSum(m*C)/M_;
-
-    const vectorField r(C - X_);
+    const scalarField& m = tm();
+    const vectorField r(alpha.mesh().C().primitiveField() - X_);
     const vectorField& Uc = U.primitiveField();
-    I_ = gSum(m*(magSqr(r)*symmTensor::I - sqr(r)));
     U_ = gSum(m*Uc)/M_;
     const vector L(gSum(m*(r ^ Uc)));
     if (valid())
@@ -62,19 +85,11 @@ Foam::liquidBody::liquidBody
 :
     liquidBody()
 {
-    const fvMesh& mesh = alpha.mesh();
-    const scalarField& V = mesh.V().field();
-    const vectorField& C = mesh.C().primitiveField();
-    const scalarField m(rhoL*min(max(alpha.primitiveField(), scalar(0)), scalar(1))*V);
-
-    M_ = gSum(m);
+    setMassProperties(alpha, rhoL);
     if (M_ <= VSMALL)
     {
         return;
     }
-    X_ = gSum(m*C)/M_;
-    const vectorField r(C - X_);
-    I_ = gSum(m*(magSqr(r)*symmTensor::I - sqr(r)));
     U_ = U;
     Omega_ = Omega;
 }

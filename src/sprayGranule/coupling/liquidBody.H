@@ -60,6 +60,17 @@ class liquidBody
         vector Omega_;
 
 
+    // Private Member Functions
+
+        //- Set the mass, centroid and inertia of the liquid of alpha
+        //  (collective); the cells' masses, empty where there is no liquid
+        tmp<scalarField> setMassProperties
+        (
+            const volScalarField& alpha,
+            const scalar rhoL
+        );
+
+
 public:
 
     // Constructors

@@ -64,6 +64,9 @@ Description
 
 SourceFiles
     demIntegrator.C
+    demIntegratorForces.C
+    demIntegratorSubSteps.C
+    demIntegratorBody.C
 
 \*---------------------------------------------------------------------------*/
 
