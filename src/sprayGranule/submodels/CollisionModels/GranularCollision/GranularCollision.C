@@ -150,6 +150,15 @@ Foam::GranularCollision<CloudType>::GranularCollision
             << owner.particleProperties().name() << exit(FatalIOError);
     }
 
+    if (coeffs_.wetnessImmersion() && !findCapillaryForce())
+    {
+        FatalIOErrorInFunction(this->coeffDict())
+            << "Entry 'wetness immersion' in dictionary "
+            << this->coeffDict().name() << " needs the capillary force"
+            << " (particleForces { capillary { ... } }), whose depth gives"
+            << " each particle's immersion" << exit(FatalIOError);
+    }
+
     Info<< typeName << ": cohesion (eq. 9) on "
         << (
                coeffs_.cohesionAreaMaximum()
@@ -159,7 +168,8 @@ Foam::GranularCollision<CloudType>::GranularCollision
            )
         << ", drag share " << (dragConservative_ ? "conservative" : "stock")
         << ", rigid motion " << (dem_.holdsRigidMotion() ? "held" : "free")
-        << endl;
+        << ", wetness (eq. 16) "
+        << (coeffs_.wetnessImmersion() ? "immersion" : "cell") << endl;
 }
 
 

@@ -23,6 +23,7 @@ Description
 #include "profiling.H"
 #include "LiquidFrameDragForce.H"
 #include "parcelAlpha.H"
+#include "capillaryLaw.H"
 #include "PstreamBuffers.H"
 #include "processorPolyPatch.H"
 #include <type_traits>
@@ -257,6 +258,16 @@ Foam::GranularCollision<CloudType>::gather(CloudType& cloud)
         d.invM[i] = 1/m;
         d.invI[i] = 1/p.momentOfInertia();
         d.alpha[i] = parcelAlpha(p);
+        if (coeffs_.wetnessImmersion() && it != start_.end())
+        {
+            // The particle's own immersion where the surface is near (the
+            // depth is finite); farther away the cell's alpha is 0 or 1
+            const scalar depth = it->second.capDepth;
+            if (mag(depth) < 0.5*GREAT)
+            {
+                d.alpha[i] = contactLaws::immersedFraction(d.r[i], depth);
+            }
+        }
         dMax = max(dMax, p.d());
         index_[k] = i;
         d.id[i] = k;

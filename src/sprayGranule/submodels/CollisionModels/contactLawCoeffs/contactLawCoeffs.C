@@ -50,6 +50,13 @@ Foam::contactLawCoeffs::contactLawCoeffs(const dictionary& dict)
         (
             dict, "cohesionArea", wordList{"current", "maximum"}, "current"
         ) == "maximum"
+    ),
+    wetnessImmersion_
+    (
+        sprayGranule::readChoiceOrDefault
+        (
+            dict, "wetness", wordList{"cell", "immersion"}, "cell"
+        ) == "immersion"
     )
 {
     if (omegaWet_ > omegaDry_)

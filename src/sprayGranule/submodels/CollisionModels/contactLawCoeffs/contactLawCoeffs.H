@@ -14,8 +14,8 @@ Description
     law itself is the pure functions of contactLaws/; the collision
     sub-cycles the coefficients imply are subCycleChoice's.
 
-    Every keyword is mandatory except collisionResolutionSteps and
-    cohesionArea; a missing keyword or a value out of range is a
+    Every keyword is mandatory except collisionResolutionSteps,
+    cohesionArea and wetness; a missing keyword or a value out of range is a
     FatalIOError naming the keyword, the dictionary's file and the rule.
     omegaWet > omegaDry is allowed with a warning (the paper always keeps
     omega_i <= omega_o).
@@ -32,6 +32,16 @@ Description
     (pairCollision with granularContact) refuses maximum. Walls always use
     the present area.
 
+    wetness: the alpha_i of eq. 16 for each particle. cell (the default) is
+    the VoF alpha interpolated at its centre (setParcelAlpha): over an
+    interface cell it blends wet and dry across a cell width, 1.65 particle
+    diameters at the tutorial's resolution, so a particle the surface has
+    left still counts as a third wet. immersion is the particle's own
+    immersed volume fraction from the depth of the capillary force (eq. 14,
+    the same signed depth): 0 once the surface has passed it, 1 once it is
+    under. Needs the engine (the depth is its linearised surface's) and the
+    capillary force.
+
 Usage
     \verbatim
     granularContactCoeffs
@@ -45,6 +55,7 @@ Usage
         omegaDry    150e3;  // omega_o, cohesion outside [N/m^2]
         collisionResolutionSteps 50; // steps per contact time (optional)
         cohesionArea current;        // or maximum (optional)
+        wetness     cell;            // or immersion (optional)
     }
     \endverbatim
 
@@ -59,6 +70,7 @@ Usage
         omegaDry    | dry cohesion omega_o [N/m^2], >= 0       | yes |
         collisionResolutionSteps | steps per contact, 1..1e6   | no  | 50
         cohesionArea | current or maximum (above)             | no  | current
+        wetness     | cell or immersion (above)                | no  | cell
     \endtable
 
 SourceFiles
@@ -113,6 +125,10 @@ class contactLawCoeffs
         //  (cohesionArea maximum) instead of the present one
         bool cohesionAreaMaximum_;
 
+        //- alpha of eq. 16 from the particle's immersion (wetness
+        //  immersion) instead of the cell's alpha
+        bool wetnessImmersion_;
+
 
 public:
 
@@ -157,6 +173,12 @@ public:
         bool cohesionAreaMaximum() const
         {
             return cohesionAreaMaximum_;
+        }
+
+        //- True for wetness immersion
+        bool wetnessImmersion() const
+        {
+            return wetnessImmersion_;
         }
 
         //- Ebar = E/(1 - nu^2) of eq. 7 [Pa]

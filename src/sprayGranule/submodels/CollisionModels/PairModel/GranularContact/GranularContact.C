@@ -23,17 +23,35 @@ Foam::GranularContact<CloudType>::GranularContact
     steps_(coeffs_),
     started_(false)
 {
-    // The stock collision records hold one vector per pair, the tangential
-    // history: the overlap history of cohesionArea maximum has no place
-    if (coeffs_.cohesionAreaMaximum())
+    // What only the granularCollision engine has: the overlap history of
+    // cohesionArea maximum (the stock collision records hold one vector per
+    // pair, the tangential history) and each particle's capillary depth
+    // (wetness immersion)
+    const auto refuse = [this](const char* entry, const char* reason)
     {
         FatalIOErrorInFunction(this->coeffDict())
-            << "Entry 'cohesionArea maximum' in dictionary "
+            << "Entry '" << entry << "' in dictionary "
             << this->coeffDict().name() << " needs the granularCollision"
-            << " engine (collisionModel granularCollision), which keeps"
-            << " each contact's largest overlap; the pairCollision path"
-            << " supports cohesionArea current only" << nl
+            << " engine (collisionModel granularCollision), which " << reason
             << exit(FatalIOError);
+    };
+    if (coeffs_.cohesionAreaMaximum())
+    {
+        refuse
+        (
+            "cohesionArea maximum",
+            "keeps each contact's largest overlap; the pairCollision path"
+            " supports cohesionArea current only"
+        );
+    }
+    if (coeffs_.wetnessImmersion())
+    {
+        refuse
+        (
+            "wetness immersion",
+            "has each particle's capillary depth; the pairCollision path"
+            " supports wetness cell only"
+        );
     }
 }
 
