@@ -1,0 +1,125 @@
+#!/usr/bin/env python3
+"""Convergence in the time scaling (issue 14, item 2): the granule at
+(omega_o = 150 kN/m^2, sigma0), ratio 0 and 1, dried at three speeds
+(film concentration c_f = 150, 75, 37.5 kg/m^3: the tutorial's and two
+slower), three seeds each, through runGranule (variant cf<c_f>; no variant
+is the tutorial's 150).
+
+    python3 dryingSpeed.py WORK [WORK ...]
+
+Appends its rows (dryingSpeed_*, replacing earlier ones) to results.csv
+(quantity,value,target,unit,runtime_s), writes dryingSpeed.png in the
+current folder and prints one PASS/FAIL line per target: for each ratio, the dry packing density (hull) and the core radius
+over the outer radius of the two slowest speeds agree within twice the seed
+scatter (the pooled standard deviation of the two speeds' seeds). Exits 1 on
+a miss.
+
+What the speed changes (tutorials/singleGranule/README.md, regime): U_s and
+Pi_v in proportion to c_f (Pi_v = 0.046 at 150), t_dry/t_snap inversely;
+nothing else of the table.
+"""
+import glob
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../bin"))
+import paperStudies  # noqa: E402  (granule(): one granule's figures)
+import sgResults  # noqa: E402
+
+PI_V_150 = 0.046     # Pi_v at c_f = 150 kg/m^3, sigma0 (regime table)
+SPEEDS = (150.0, 75.0, 37.5)
+
+
+def film_concentration(g):
+    v = str(g.get("variant", "") or "")
+    return float(v[2:]) if v.startswith("cf") else 150.0
+
+
+def mean_std(xs):
+    m = sum(xs) / len(xs)
+    s = math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1)) if len(xs) > 1 else float("nan")
+    return m, s
+
+
+def main():
+    gs = []
+    for work in sys.argv[1:]:
+        for f in sorted(glob.glob(os.path.join(work, "*", "done"))):
+            g = paperStudies.granule(os.path.dirname(f))
+            if (g["omegaO"] == 150e3 and abs(g["sigmaFactor"] - 1) < 1e-9 and g["ratio"] in (0, 1)
+                    and str(g.get("variant", "") or "") in ("", "cf75", "cf37.5")):
+                g["cf"] = film_concentration(g)
+                gs.append(g)
+    if os.path.isfile("results.csv"):
+        keep = [l for l in open("results.csv") if not l.startswith("dryingSpeed_")]
+        open("results.csv", "w").writelines(keep)
+    res = sgResults.Results("results.csv", append=True, value="%.6g", target="%.6g")
+    if not gs:
+        res.verdict("dryingSpeed_granules", False, "no granule of the study in %s" % " ".join(sys.argv[1:]))
+        return 1
+
+    table = {}
+    for g in gs:
+        table.setdefault((g["ratio"], g["cf"]), []).append(g)
+    for (ratio, cf), group in sorted(table.items()):
+        pk = [g["packing"] for g in group]
+        core = [g["coreRadius"] / g["outerRadius"] for g in group]
+        cl = [g["packingCluster"] for g in group]
+        rt = sum(g["runtime"] for g in group)
+        m, s = mean_std(pk)
+        mc, sc = mean_std(core)
+        ml, sl = mean_std(cl)
+        tag = "r%g_cf%g" % (ratio, cf)
+        res.info("dryingSpeed_packing_" + tag, m, "mean %.4f, seed scatter %.4f over %d seeds (%s), largest cluster %.4f +- %.4f, "
+                 "core/outer %.3f +- %.3f, Pi_v %.3f, exits %s" % (
+                     m, s, len(pk), " ".join("%.4f" % x for x in pk), ml, sl, mc, sc,
+                     PI_V_150 * cf / 150, " ".join(str(g["exit"]) for g in group)),
+                 "", "-", rt)
+
+    # the targets: the two slowest speeds agree within twice the seed scatter
+    slow = sorted({cf for (_, cf) in table})[:2]
+    for ratio in (0, 1):
+        groups = [table.get((ratio, cf), []) for cf in slow]
+        if len(slow) < 2 or any(len(g) < 2 for g in groups):
+            res.verdict("dryingSpeed_converged_r%g" % ratio, False, "fewer than 2 speeds with 2 seeds or more")
+            continue
+        rt = sum(g["runtime"] for grp in groups for g in grp)
+        for q, f in (("packing", lambda g: g["packing"]),
+                     ("coreOverOuter", lambda g: g["coreRadius"] / g["outerRadius"])):
+            (m1, s1), (m2, s2) = (mean_std([f(g) for g in grp]) for grp in groups)
+            scatter = math.sqrt(0.5 * (s1 ** 2 + s2 ** 2))
+            d = abs(m1 - m2)
+            ok = d <= 2 * scatter
+            res.verdict("dryingSpeed_converged_%s_r%g" % (q, ratio), ok,
+                        "%.4g difference of the means at c_f %g and %g kg/m^3 (%.4f, %.4f) (target <= 2 x seed "
+                        "scatter %.4g)" % (d, slow[0], slow[1], m1, m2, 2 * scatter), d, "<= %.4g" % (2 * scatter),
+                        "-", rt)
+    plot(table)
+    return res.status()
+
+
+def plot(table):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for ratio, colour in ((0, "C0"), (1, "C3")):
+        cfs = sorted(cf for (r, cf) in table if r == ratio)
+        for key, style, label in (("packing", "-o", "hull"), ("packingCluster", "--s", "largest cluster")):
+            ms = [mean_std([g[key] for g in table[(ratio, cf)]]) for cf in cfs]
+            ax.errorbar([PI_V_150 * cf / 150 for cf in cfs], [m for m, _ in ms], yerr=[s for _, s in ms],
+                        fmt=style, color=colour, capsize=3, label="ratio %g, %s" % (ratio, label))
+    ax.set_xscale("log")
+    ax.set_xlabel("Pi_v (drying speed: c_f = 37.5, 75, 150 kg/m^3)")
+    ax.set_ylabel("dry packing density (mean and seed scatter)")
+    ax.set_title("omega_o = 150 kN/m^2, sigma0, full granule", fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig("dryingSpeed.png", dpi=120)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
