@@ -2,8 +2,8 @@
 """Convergence in the time scaling (issue 14, item 2): the granule at
 (omega_o = 150 kN/m^2, sigma0), ratio 0 and 1, dried at three speeds
 (film concentration c_f = 150, 75, 37.5 kg/m^3: the tutorial's and two
-slower), three seeds each, through runGranule (variant cf<c_f>; no variant
-is the tutorial's 150).
+slower, read from each case's evaporationProperties), three seeds each,
+through runGranule (variant cf<c_f>; no variant is the tutorial's 150).
 
     python3 dryingSpeed.py WORK [WORK ...]
 
@@ -21,6 +21,7 @@ nothing else of the table.
 import glob
 import math
 import os
+import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -33,8 +34,9 @@ SPEEDS = (150.0, 75.0, 37.5)
 
 
 def film_concentration(g):
-    v = str(g.get("variant", "") or "")
-    return float(v[2:]) if v.startswith("cf") else 150.0
+    """c_f [kg/m^3] as the granule's case has it (evaporationProperties)"""
+    text = open(os.path.join(g["dir"], "constant", "evaporationProperties")).read()
+    return float(re.search(r"^\s*cSurface\s+([0-9.eE+-]+)\s*;", text, re.M).group(1))
 
 
 def mean_std(xs):

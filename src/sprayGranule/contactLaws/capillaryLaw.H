@@ -87,6 +87,14 @@ inline scalar capillaryDepth
 }
 
 
+//- True for a depth capillaryDepth (or a signed-distance depth) could
+//  place: not one of the +-GREAT that mean no surface near
+inline bool capillaryDepthKnown(const scalar d)
+{
+    return mag(d) < 0.5*GREAT;
+}
+
+
 //- True while the liquid surface cuts the sphere, |d| < r
 inline bool capillaryCuts(const scalar r, const scalar d)
 {

@@ -263,7 +263,7 @@ Foam::GranularCollision<CloudType>::gather(CloudType& cloud)
             // The particle's own immersion where the surface is near (the
             // depth is finite); farther away the cell's alpha is 0 or 1
             const scalar depth = it->second.capDepth;
-            if (mag(depth) < 0.5*GREAT)
+            if (contactLaws::capillaryDepthKnown(depth))
             {
                 d.alpha[i] = contactLaws::immersedFraction(d.r[i], depth);
             }

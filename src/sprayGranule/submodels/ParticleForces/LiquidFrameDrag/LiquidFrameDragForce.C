@@ -203,7 +203,7 @@ Foam::scalar Foam::LiquidFrameDragForce<CloudType>::immersedFraction
     {
         vector n;
         const scalar d = capPtr_->depth(p, n);
-        if (mag(d) < 0.5*GREAT)
+        if (contactLaws::capillaryDepthKnown(d))
         {
             return contactLaws::immersedFraction(0.5*p.d(), d);
         }

@@ -123,7 +123,7 @@ public:
             d0_[i] = d0;
             n_[i] = n;
             F0_[i] =
-                mag(d0) < 0.5*GREAT
+                contactLaws::capillaryDepthKnown(d0)
               ? contactLaws::capillaryForceMag(r, sigma_, theta_, d0)
               : 0;
         }
@@ -131,7 +131,7 @@ public:
         //- Move particle i (radius r) to x: the change of its force
         void update(const label i, const vector& x, const scalar r)
         {
-            if (mag(d0_[i]) >= 0.5*GREAT)
+            if (!contactLaws::capillaryDepthKnown(d0_[i]))
             {
                 dF_[i] = Zero;
                 return;
