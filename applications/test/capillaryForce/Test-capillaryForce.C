@@ -248,6 +248,22 @@ TEST(capillaryForce, depthFromAlpha)
 }
 
 
+TEST(capillaryForce, depthFromDistance)
+{
+    // Inside the band the interpolated distance is the depth
+    EXPECT_EQ(distanceDepth(-3e-6, 1), -3e-6);
+    EXPECT_EQ(distanceDepth(4e-6, 1), 4e-6);
+
+    // A flat tet among the far cells keeps the phase's sign: a particle far
+    // out in the gas is neither cut nor immersed
+    EXPECT_EQ(distanceDepth(-GREAT, 0), -GREAT);
+    EXPECT_EQ(distanceDepth(GREAT, 0), GREAT);
+    EXPECT_FALSE(capillaryDepthKnown(distanceDepth(-GREAT, 0)));
+    EXPECT_EQ(immersedFraction(r, distanceDepth(-GREAT, 0)), 0);
+    EXPECT_EQ(immersedFraction(r, distanceDepth(GREAT, 0)), 1);
+}
+
+
 TEST(capillaryForce, immersedFraction)
 {
     // The cap of height r + d of a sphere: (r + d)^2 (2r - d)/(4 r^3);

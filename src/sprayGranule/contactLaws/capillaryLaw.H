@@ -87,6 +87,20 @@ inline scalar capillaryDepth
 }
 
 
+//- Depth from the tet-interpolated signed distance to the surface [m]
+//  (depth distance). Where the tet is flat (no gradient) it lies among the
+//  far cells, all +GREAT (liquid) or all -GREAT (gas): "not cut", with the
+//  phase's sign, which the drag and the wetness read as in or out
+inline scalar distanceDepth(const scalar value, const scalar magGradient)
+{
+    if (magGradient > VSMALL)
+    {
+        return value;
+    }
+    return (value >= 0 ? GREAT : -GREAT);
+}
+
+
 //- True for a depth capillaryDepth (or a signed-distance depth) could
 //  place: not one of the +-GREAT that mean no surface near
 inline bool capillaryDepthKnown(const scalar d)

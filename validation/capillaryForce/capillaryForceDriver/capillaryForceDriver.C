@@ -19,6 +19,10 @@ Description
                   writes the force along the normal into the liquid, as the
                   cloud's force list returns it (OpenFOAM's interpolation of
                   alpha and grad(alpha)), next to eq. 14 at the true depth.
+    -mode phases: holds the particle a quarter of the column from its top
+                  and from its bottom, in the gas and in the liquid beyond
+                  the force's distance band (fine cells), and writes the
+                  depth the force sees there: it must keep the phase's sign.
     -mode settle: releases one particle at depth depth0*r and evolves the
                   cloud to endTime (controlDict) writing its depth every
                   step; drag (stokesDrag or sphereDrag among the cloud's
@@ -77,7 +81,7 @@ int main(int argc, char *argv[])
         " particle: force against depth (probe) or release and settle"
     );
     argList::noParallel();
-    argList::addOption("mode", "probe|settle", "what to do (probe)");
+    argList::addOption("mode", "probe|phases|settle", "what to do (probe)");
     argList::addOption("z0", "scalar", "height of the surface [m]");
     argList::addOption("diameter", "scalar", "particle diameter [m]");
     argList::addOption("depth0", "scalar", "settle: initial depth/r (-0.8)");
@@ -154,6 +158,17 @@ int main(int argc, char *argv[])
     OFstream os(output);
     os.precision(10);
 
+    // One parcel of the probed size in the cloud, as in a run: the force
+    // sizes its distance band by the largest parcel
+    auto addSizingParcel = [&]()
+    {
+        parcelType* pPtr = new parcelType(mesh, c, mesh.findCell(c));
+        pPtr->d() = D;
+        pPtr->rho() = rhoP;
+        pPtr->nParticle() = 1;
+        cloud.addParticle(pPtr);
+    };
+
     if (mode == "probe")
     {
         // Lateral positions in units of the cell size, from the column
@@ -166,16 +181,7 @@ int main(int argc, char *argv[])
         const label nDepth = 241;
         const scalar dt = runTime.deltaTValue();
 
-        // One parcel of the probed size in the cloud, as in a run: the
-        // force sizes its distance band by the largest parcel
-        {
-            const label celli = mesh.findCell(c);
-            parcelType* pPtr = new parcelType(mesh, c, celli);
-            pPtr->d() = D;
-            pPtr->rho() = rhoP;
-            pPtr->nParticle() = 1;
-            cloud.addParticle(pPtr);
-        }
+        addSizingParcel();
 
         cloud.forces().cacheFields(true);
         parcelType::trackingData td(cloud);
@@ -218,6 +224,38 @@ int main(int argc, char *argv[])
                     << ',' << Foam::sqrt(sqr(Su.x()) + sqr(Su.y()))
                     << ',' << max(min(dEst/r, 100), -100) << nl;
             }
+        }
+        cloud.forces().cacheFields(false);
+    }
+    else if (mode == "phases")
+    {
+        addSizingParcel();
+        parcelType::trackingData td(cloud);
+        cloud.forces().cacheFields(true);
+        os  << "side,d_over_r,dEst_over_r,F_normal" << nl;
+        // A quarter of the column from the top and from the bottom: in from
+        // the end walls, whose patch values tilt the point values there
+        const scalar h = bb.max().z() - bb.min().z();
+        const List<Tuple2<word, scalar>> sides
+        ({
+            {"gas", bb.max().z() - 0.25*h}, {"liquid", bb.min().z() + 0.25*h}
+        });
+        for (const Tuple2<word, scalar>& side : sides)
+        {
+            const point pos(c.x() + 0.23*delta, c.y() + 0.11*delta, side.second());
+            parcelType p(mesh, pos, mesh.findCell(pos));
+            p.d() = D;
+            p.rho() = rhoP;
+            p.nParticle() = 1;
+            const label celli = p.cell();
+            const forceSuSp F = cloud.forces().calcCoupled
+            (
+                p, td, runTime.deltaTValue(), p.mass(), 0, mu[celli]
+            );
+            vector nHat;
+            const scalar dEst = cap.depth(p, nHat);
+            os  << side.first() << ',' << (z0 - pos.z())/r << ','
+                << max(min(dEst/r, 100), -100) << ',' << -F.Su().z() << nl;
         }
         cloud.forces().cacheFields(false);
     }
@@ -267,7 +305,7 @@ int main(int argc, char *argv[])
     else
     {
         FatalErrorInFunction
-            << "Unknown -mode " << mode << "; use probe or settle"
+            << "Unknown -mode " << mode << "; use probe, phases or settle"
             << exit(FatalError);
     }
 

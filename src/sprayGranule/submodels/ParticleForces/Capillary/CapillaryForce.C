@@ -427,9 +427,7 @@ Foam::scalar Foam::CapillaryForce<CloudType>::depth
 
     if (depth_ == depthMethod::distance)
     {
-        // The value is the depth; near the far cells (+-GREAT) it is
-        // meaningless but far outside any particle, so no contact
-        return (magGradient > VSMALL ? value : GREAT);
+        return contactLaws::distanceDepth(value, magGradient);
     }
 
     return contactLaws::capillaryDepth(value, magGradient);
