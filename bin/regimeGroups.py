@@ -90,6 +90,16 @@ def dry_bond_ratio(E, omega_o, Fcap, area):
     return W/U_load
 
 
+def wet_bond_ratio(E, omega, sigma, radius=r, contact_angle=theta, poisson=nu_p):
+    """Gamma on the present area: the pull-off force of a bond at its cohesive
+    equilibrium, (4/27) 18 pi^3 rBar^2 omega^3/Ebar^2, against the largest
+    capillary pull pi r sigma (1 + cos Theta); two equal particles of radius r"""
+    Ebar = E/(1 - poisson**2)
+    rb = radius/2
+    F_bond = (4.0/27.0)*18*math.pi**3*rb**2*omega**3/Ebar**2
+    return F_bond/(math.pi*radius*sigma*(1 + math.cos(contact_angle)))
+
+
 def groups(mu_d, dc, E, omega, sigma_factor=1.0, area='current', gamma=5.0,
            omega_o=150e3):
     sigma = sigma0*sigma_factor
@@ -106,16 +116,16 @@ def groups(mu_d, dc, E, omega, sigma_factor=1.0, area='current', gamma=5.0,
         t_snap = 2*math.pi*math.sqrt(m/k)
     h_eq = (3*math.pi*omega*math.sqrt(rBar)/Ebar)**2
     if area == 'current':
-        F_bond = (4.0/27.0)*18*math.pi**3*rBar**2*omega**3/Ebar**2
+        Gamma = wet_bond_ratio(E, omega, sigma)
     else:
         h_load = (3*Fcap/(2*Ebar*math.sqrt(rBar)))**(2.0/3.0)
-        F_bond = omega*2*math.pi*rBar*h_load
+        Gamma = omega*2*math.pi*rBar*h_load/Fcap
     l = 0.8*2*R0
     v_snap = Fcap/(6*math.pi*mu_d*r) if mu_d > 0 else math.sqrt(Fcap*r/m)
     return {
         'U_s [mm/s]': 1e3*Us, 't_dry [ms]': 1e3*t_dry, 'Pi_v': Pi_v,
         'zeta': zeta, 'St': (1/(2*zeta) if zeta > 0 else float('inf')),
-        'Gamma': F_bond/Fcap, 'h_eq/r': h_eq/r,
+        'Gamma': Gamma, 'h_eq/r': h_eq/r,
         't_dry/t_snap': t_dry/t_snap, 'omega_i l/sigma': omega*l/sigma,
         'e_snap': restitution(gamma, E, min(v_snap, 1.0)),
         'Lambda_dry': dry_bond_ratio(E, omega_o, Fcap, area),
@@ -133,8 +143,9 @@ def row(name, g):
 def main(argv):
     cases = [
         # name, mu_d, dc, E, omega_i, sigma factor, area, gamma
-        ('paper, Table 1, water at 150 degC (drag off)', 0.0, dc_real, 1e7, 75e3, 1, 'current', 5),
-        ('same with the suspension\'s Stokes drag (mu = 0.1 Pa s)', 0.1, dc_real, 1e7, 75e3, 1, 'current', 5),
+        # the paper gives no E: its rows take the one chosen here
+        ('paper, Table 1, water at 150 degC (drag off)', 0.0, dc_real, CHOSEN_E, 75e3, 1, 'current', 5),
+        ('same with the suspension\'s Stokes drag (mu = 0.1 Pa s)', 0.1, dc_real, CHOSEN_E, 75e3, 1, 'current', 5),
         ('tutorial before (drag of the mixture, dc 150, maximum area)', 0.1, 150, 1e7, 75e3, 1, 'maximum', 5),
     ]
     cases += [tuple(c) for c in CHOSEN]
@@ -150,13 +161,40 @@ def main(argv):
         gm = groups(CHOSEN_MU, CHOSEN_DC, CHOSEN_E, w, 1, 'maximum')
         print('  omega_i = %6.0f N/m^2: Gamma %.3g (maximum area %.3g), h_eq/r %.3g, omega_i l/sigma %.3g'
               % (w, g['Gamma'], gm['Gamma'], g['h_eq/r'], g['omega_i l/sigma']))
+    print()
+    lo, hi = young_modulus_window()
+    print('E window: Lambda_dry >= 1 at omega_o = 150 kN/m^2, sigma0 needs E <= %.3g Pa; '
+          'h_eq/r <= %.2g at omega = 350 kN/m^2 needs E >= %.3g Pa; chosen %.3g Pa'
+          % (hi, H_EQ_MAX, lo, CHOSEN_E))
     return 0
 
+
+def young_modulus_window():
+    """The E that keeps a dried shell bonded at Table 1's omega_o (Lambda_dry
+    >= 1 at sigma0) and Hertz's overlaps small at the studies' largest
+    cohesion (h_eq/r <= H_EQ_MAX at 350 kN/m^2): (lowest, highest) [Pa].
+    Lambda_dry falls as E^(-10/3), h_eq as E^-2: bisect each on a log scale."""
+    def bisect(f, a, b):
+        for _ in range(100):
+            c = math.sqrt(a*b)
+            if f(a)*f(c) <= 0:
+                b = c
+            else:
+                a = c
+        return math.sqrt(a*b)
+    hi = bisect(lambda E: groups(CHOSEN_MU, CHOSEN_DC, E, 150e3)['Lambda_dry'] - 1, 1e5, 1e10)
+    lo = bisect(lambda E: groups(CHOSEN_MU, CHOSEN_DC, E, 350e3)['h_eq/r'] - H_EQ_MAX, 1e5, 1e10)
+    return lo, hi
+
+
+# The largest cohesive equilibrium overlap the contact law is trusted with
+# (Hertz and eq. 9 are small-overlap laws; the solver stops at 0.2)
+H_EQ_MAX = 0.1
 
 # The choice (tutorials/singleGranule/README.md says why)
 CHOSEN_MU = 6.5e-3
 CHOSEN_DC = 150.0
-CHOSEN_E = 1e7
+CHOSEN_E = 7e6
 CHOSEN_GAMMA = 20.0
 CHOSEN = [
     ('chosen, sigma0', CHOSEN_MU, CHOSEN_DC, CHOSEN_E, 75e3, 1, 'current', CHOSEN_GAMMA),

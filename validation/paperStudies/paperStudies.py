@@ -10,7 +10,8 @@ postProcessing/granuleAnalysis/<t>/summary.csv, postProcessing/.../
 packingDensity.dat). Writes granules.csv (one row per granule), results.csv
 (quantity,value,target,unit,runtime_s), fig5_packingVsRatio.png,
 fig6_shellCoreVsRatio.png, fig7_packingVsSigma.png, fig8_shellCoreVsSigma.png,
-fig10_packingVsForceRatio.png, packingHistory.png, runtime.png in the
+fig10_packingVsForceRatio.png, packingVsGamma.png, packingHistory.png,
+runtime.png in the
 current folder and prints one PASS/FAIL line per target; exits 1 on a miss.
 
 --quick (Alltest): the machinery only -- every granule dried, sane values,
@@ -25,6 +26,7 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../bin"))
 import sgLog  # noqa: E402
 import sgResults  # noqa: E402  (the validation kit: rows and verdict lines)
+import regimeGroups  # noqa: E402  (Gamma, the wet bond against the capillary pull)
 
 SIGMA0 = 7.07e-3
 # Targets (README, "Targets"): the paper's qualitative findings
@@ -105,6 +107,9 @@ def granule(c):
     g["lCluster"] = ((6 * s["particleVolume"] * g["nCluster"] / s["nParticles"] / g["packingCluster"] / math.pi)
                      ** (1 / 3)) if s and g["packingCluster"] > 0 else nan
     g["xCluster"] = g["omegaI"] * g["lCluster"] / g["sigma"]
+    # the regime's wet bond group (tutorials/singleGranule/README.md, regime)
+    g["Gamma"] = regimeGroups.wet_bond_ratio(g["youngsModulus"], g["omegaI"], g["sigma"],
+                                             0.5 * g["particleDiameter"])
     h = packing_history(c)
     if h:
         tp, pp, vp = max(h, key=lambda r: r[1])
@@ -150,7 +155,7 @@ def main():
     # --- per-granule table
     cols = ["name", "size", "omegaO", "ratio", "omegaI", "sigma", "sigmaFactor", "seed",
             "packing", "packingCluster", "nCluster", "packingPeak", "tPeak", "outerRadius", "coreRadius", "shellThickness",
-            "l", "x", "lPeak", "xPeak", "nParticles", "nLost", "liquidLeft", "tEnd", "runtime", "cpu", "exit"]
+            "l", "x", "lPeak", "xPeak", "Gamma", "nParticles", "nLost", "liquidLeft", "tEnd", "runtime", "cpu", "exit"]
     with open("granules.csv", "w") as f:
         f.write(",".join(cols) + "\n")
         for g in gs:
@@ -323,6 +328,28 @@ def main():
                          "a model extension reported beside the paper's law (issue 14, item 4)",
                          "-", g["runtime"])
 
+    # --- packing and core against ln Gamma (issue 14, item 3): the regime
+    # group of the wet network's strength, reported beside fig. 10's x
+    if not quick:
+        why = "the regime's wet bond group, reported (issue 14, item 3); the paper's law is fig. 10's"
+        pos = [g for g in main_gs if g["Gamma"] > 0]
+        if len(pos) >= 3:
+            a, b, r2 = linfit([math.log(g["Gamma"]) for g in pos], [g["packing"] for g in pos])
+            res.info("gammaFit_a", a, "%.4g per e-fold of Gamma (%d granules with omega_i > 0)" % (a, len(pos)),
+                     why, "per e-fold", rt(pos))
+            res.info("gammaFit_R2", r2, "%.4g" % r2, why, "-", rt(pos))
+        cored = [g for g in main_gs if g["coreRadius"] / g["outerRadius"] >= 0.3]
+        dense = [g for g in main_gs if g["coreRadius"] / g["outerRadius"] < 0.3 and g["Gamma"] > 0]
+        if cored:
+            lo = min(cored, key=lambda g: g["Gamma"])
+            res.info("porousCoreGammaMin", lo["Gamma"], "%.3g: the weakest wet bond with a porous core (%s; %d of %d "
+                     "granules have one)" % (lo["Gamma"], lo["name"], len(cored), len(main_gs)), why, "-",
+                     rt(cored))
+        if dense:
+            hi = max(dense, key=lambda g: g["Gamma"])
+            res.info("noCoreGammaMax", hi["Gamma"], "%.3g: the strongest wet bond without a porous core (%s)"
+                     % (hi["Gamma"], hi["name"]), why, "-", rt(dense))
+
     fit = trends("packing", "")
     fitPeak = trends("packingPeak", "the densest state while drying: reported, the paper's "
                      "targets are on the dry granule")
@@ -440,6 +467,36 @@ def plots(gs, omegaOs, ratios, sfs, fit, fitPeak):
         fig10(fit, "packing", "x", "fig10_packingVsForceRatio.png", "dry granule")
     if fitPeak:
         fig10(fitPeak, "packingPeak", "xPeak", "fig10peak_packingVsForceRatio.png", "peak while drying")
+
+    # packing density and porous core against Gamma (omega_i = 0: a strip)
+    if len(sfs) > 1:
+        fig, axs = plt.subplots(2, 2, figsize=(7, 6), sharey="row", sharex="col",
+                                gridspec_kw={"width_ratios": [1, 6], "wspace": 0.05})
+        cmap = plt.get_cmap("plasma")
+        lsf = [math.log10(sf) for sf in sfs]
+        col = lambda sf: cmap(0.85 * (math.log10(sf) - min(lsf)) / max(max(lsf) - min(lsf), 1e-12))
+        for row, (key, label) in enumerate((("packing", "packing density (dry granule)"),
+                                            ("coreOverOuter", "core radius / outer radius"))):
+            for g in gs:
+                v = g["packing"] if key == "packing" else g["coreRadius"] / g["outerRadius"]
+                m = markers[omegaOs.index(g["omegaO"]) % 5]
+                if g["Gamma"] > 0:
+                    axs[row][1].semilogx([g["Gamma"]], [v], m, color=col(g["sigmaFactor"]))
+                else:
+                    axs[row][0].plot([0], [v], m, color=col(g["sigmaFactor"]))
+            axs[row][0].set_ylabel(label)
+            axs[row][1].grid(alpha=0.3, which="both")
+        axs[1][1].axhline(0.3, color="0.5", ls=":", lw=0.8)
+        for sf in sfs:
+            axs[0][1].plot([], [], "o", color=col(sf), label=r"$\sigma/\sigma_0$ = %.3g" % sf)
+        for i, wo in enumerate(omegaOs):
+            axs[0][1].plot([], [], markers[i % 5], color="k", mfc="none", label=r"$\omega_o$ = %g kN/m$^2$" % (wo / 1e3))
+        axs[0][1].legend(fontsize=6, ncol=2)
+        axs[1][0].set_xticks([0]); axs[1][0].set_xticklabels([r"$\omega_i$=0"], fontsize=8)
+        axs[1][0].set_xlim(-1, 1)
+        axs[1][1].set_xlabel(r"$\Gamma$: wet bond pull-off / largest capillary pull (present area)")
+        fig.suptitle("the regime's wet bond group (%s granule)" % size, fontsize=10)
+        fig.savefig("packingVsGamma.png", dpi=120, bbox_inches="tight"); plt.close(fig)
 
     # packing density while drying, against t/t_end
     fig, ax = plt.subplots(figsize=(5.5, 4))
