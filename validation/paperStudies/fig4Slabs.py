@@ -17,23 +17,29 @@ import shutil
 import subprocess
 import sys
 
+from paperStudies import CORE_MIN
+
 PICTURES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../applications/utilities/"
                         "granuleAnalysis/granulePictures.py")
 PAPER = ["wo150_r0_s1", "wo150_r0.5_s1", "wo150_r1_s1"]
 
 
+def rendered(case):
+    """The case's slab picture, of its last analysed time, or None"""
+    found = glob.glob(os.path.join(case, "postProcessing", "granuleAnalysis", "*", "slab.png"))
+    return max(found, key=lambda f: float(os.path.basename(os.path.dirname(f)))) if found else None
+
+
 def slab(case):
     """The slab picture of the case's last analysed time (rendered if missing)"""
-    found = sorted(glob.glob(os.path.join(case, "postProcessing", "granuleAnalysis", "*", "slab.png")))
-    if found:
-        return found[-1]
+    if rendered(case):
+        return rendered(case)
     with open(os.path.join(case, "log.granulePictures"), "w") as log:
         for _ in range(3):   # xvfb-run -a can race another X server starting
             if subprocess.call(["xvfb-run", "-a", "pvbatch", PICTURES, case], stdout=log,
                                stderr=subprocess.STDOUT) == 0:
                 break
-    found = sorted(glob.glob(os.path.join(case, "postProcessing", "granuleAnalysis", "*", "slab.png")))
-    return found[-1] if found else None
+    return rendered(case)
 
 
 def main():
@@ -44,7 +50,7 @@ def main():
     rows = {r["name"]: r for r in csv.DictReader(open("granules.csv"))}
     cored = [n for n, r in sorted(rows.items(), key=lambda kv: float(kv[1]["Gamma"]))
              if "_seed" not in n and not n.endswith("_maximum")
-             and float(r["coreRadius"]) >= 0.3 * float(r["outerRadius"])]
+             and float(r["coreRadius"]) >= CORE_MIN * float(r["outerRadius"])]
     panels = [[n for n in PAPER if n in rows], cored]
     import matplotlib
     matplotlib.use("Agg")

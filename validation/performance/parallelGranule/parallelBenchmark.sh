@@ -32,6 +32,7 @@ fresh() {   # fresh NAME: a copy of the set-up case before its run
 }
 walls_s=""; walls_p=""
 for k in $(seq 1 "$rounds"); do
+    c="$base"
     if [ "$k" -gt 1 ]; then
         c=$(fresh "serial$k"); t0=$(date +%s.%N)
         (cd "$c" && sprayGranuleFoam > log.sprayGranuleFoam 2>&1); rc=$?
@@ -39,7 +40,7 @@ for k in $(seq 1 "$rounds"); do
         (cd "$c" && granuleAnalysis -latestTime -noPlot > log.granuleAnalysis 2>&1)
         echo $rc > "$c/done"
     fi
-    walls_s="$walls_s $(cat "$work/$( [ "$k" = 1 ] && echo wo150_r0.5_s1_serial1 || echo serial$k)/runtime")"
+    walls_s="$walls_s $(cat "$c/runtime")"
     c=$(fresh "parallel$k")
     (cd "$c" && decomposePar -force > log.decomposePar 2>&1) || status=1
     t0=$(date +%s.%N)
