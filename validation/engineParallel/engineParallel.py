@@ -64,6 +64,7 @@ def lattice(shift=0.0):
 
 
 COHESION_AREA = "current"   # --cohesionArea: the engine's eq. 9 area
+ROTATION = "free"           # --rotation: the engine's particle rotation
 
 
 def make_case(d, steps, nProcs, shift=0.0):
@@ -85,12 +86,15 @@ def make_case(d, steps, nProcs, shift=0.0):
          .replace("@ADAPTIVE@", "no").replace("@RAYLEIGH@", "0.2")
          .replace("@CRS@", "50").replace("U0              (0 0 -0.05);",
                                          "U0              (0 0 -0.5);"))
-    if COHESION_AREA != "current":
-        # The pair law of the engine (its wall law keeps the present area)
-        s = s.replace("    granularCollisionCoeffs\n    {\n",
-                      "    granularCollisionCoeffs\n    {\n        cohesionArea    %s;\n"
-                      % COHESION_AREA, 1)
-        assert "cohesionArea" in s, "granularCollisionCoeffs not found in " + kcp
+    # The pair law of the engine (its wall law keeps the present area) and
+    # the rotation, where not the defaults
+    extra = "".join("        %s    %s;\n" % kv for kv in
+                    (("cohesionArea", COHESION_AREA), ("rotation", ROTATION))
+                    if kv[1] not in ("current", "free"))
+    if extra:
+        head = "    granularCollisionCoeffs\n    {\n"
+        assert head in s, "granularCollisionCoeffs not found in " + kcp
+        s = s.replace(head, head + extra, 1)
     open(kcp, "w").write(s)
     cd = os.path.join(d, "system", "controlDict")
     s = open(cd).read()
@@ -223,11 +227,14 @@ def main():
                     choices=["current", "maximum"],
                     help="the engine's cohesion area (each contact's largest"
                     " overlap then travels with its records and halos)")
+    ap.add_argument("--rotation", default="free", choices=["free", "none"],
+                    help="the particles' rotation (none: translation only)")
     ap.add_argument("--prefix", default="engine",
                     help="name prefix of the checks")
     a = ap.parse_args()
-    global COHESION_AREA
+    global COHESION_AREA, ROTATION
     COHESION_AREA = a.cohesionArea
+    ROTATION = a.rotation
     os.makedirs(a.work, exist_ok=True)
     global res
     res = sgResults.Results(a.csv, append=a.append, value="%.6g",

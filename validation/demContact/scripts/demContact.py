@@ -290,6 +290,40 @@ def rolling(work, v0=0.01, mu=0.3, kappa=1e3, steps=50):
                 tMeet=tMeet, runtime=runtime, series=series, mu=mu, g=gEff)
 
 
+def sliding(work, v0=0.01, mu=0.3, kappa=1e3, steps=50):
+    """The rolling case with the engine's rotation none (eq. 6 as the paper
+    prints it: translation only). Nothing spins the sphere up, so friction
+    mu m g decelerates it until it stops, after t = v0/(mu g) and a
+    distance v0^2/(2 mu g); its angular momentum stays zero."""
+    g = 9.81
+    gEff = g * (1 - 1.0 / RHO)
+    Fn = MASS * gEff
+    hs = (Fn / ((2.0 / 3.0) * EBAR * math.sqrt(R)))**(2.0 / 3.0)
+    tStop = v0 / (mu * gEff)
+    case = os.path.join(work, 'sliding')
+    x0 = 20e-6
+    runtime = run_case(
+        case, [((x0, Y0, R - hs), (v0, 0, 0), D)],
+        1.5 * tStop, 1e-5, GAMMA=20.0, KAPPA=kappa, MU=mu,
+        WALLMODEL='granularWall', GRAVITY=-g, FORCES='gravity;',
+        STEPS=steps, WRITEINTERVAL=5, ROTATION='none')
+    h = history(case)
+    series = [(t, cc['U'][0][0]) for t, cc in h]
+    # the deceleration: a line through the samples well inside the slide
+    sl = [(t, v) for t, v in series if 0.1 * v0 < v < 0.9 * v0]
+    n = len(sl)
+    mt = sum(t for t, _ in sl) / n
+    mv = sum(v for _, v in sl) / n
+    slope = (sum((t - mt) * (v - mv) for t, v in sl)
+             / sum((t - mt)**2 for t, _ in sl))
+    c = h[-1][1]
+    return dict(decel=-slope, muG=mu * gEff,
+                distance=c['positions'][0][0] - x0,
+                distanceRef=v0**2 / (2 * mu * gEff),
+                Lmax=max(abs(x) for _, cc in h for x in cc['angularMomentum'][0]),
+                vEnd=abs(c['U'][0][0]), v0=v0, runtime=runtime)
+
+
 def agglomerate(work, np_, steps=50, endTime=3e-5, writeInterval=10):
     """A cohesive, frictional, compressed cluster of 360 particles of 10 um
     (lattice spacing 0.98 d, positions perturbed by up to 2% of d) across
@@ -633,6 +667,16 @@ def verification(a, work, rep, out, engine):
         rep.check(pre + 'time to rolling from the slip deceleration', roll['tMeet'],
                   roll['tRoll'], 0.01, 's', roll['runtime'],
                   what='(2 v0/(7 mu g))')
+
+    # 4b. The engine's rotation none: the sphere slides to a stop
+    if engine:
+        s = sliding(work)
+        rep.check(pre + 'rotation none: sliding deceleration', s['decel'], s['muG'],
+                  0.01, 'm/s^2', s['runtime'], what='(mu g: nothing spins it up)')
+        rep.check(pre + 'rotation none: distance to the stop', s['distance'],
+                  s['distanceRef'], 0.02, 'm', s['runtime'], what='(v0^2/(2 mu g))')
+        rep.verdict(pre + 'rotation none: no angular momentum', s['Lmax'] == 0,
+                    'largest |L| component %g kg m^2/s' % s['Lmax'])
 
     # 5. Wet/dry blend: alpha at the particles from the field
     alphas = [0.25] if a.quick else [1.0, 0.5, 0.4, 0.25, 0.1, 0.0]

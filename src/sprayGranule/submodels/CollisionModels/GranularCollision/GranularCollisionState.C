@@ -221,7 +221,7 @@ Foam::GranularCollision<CloudType>::gather(CloudType& cloud)
             const startState& s = it->second;
             d.x[i] = s.x;
             d.v[i] = s.U;
-            d.w[i] = s.omega;
+            d.w[i] = dem_.rotates() ? s.omega : Zero;
 
             // The fluid force at the start, linearised in v
             d.Ffluid[i] = s.Fexp;
@@ -245,7 +245,7 @@ Foam::GranularCollision<CloudType>::gather(CloudType& cloud)
             // Not seen by nSubCycles(): start where it is
             d.x[i] = p.position();
             d.v[i] = p.U();
-            d.w[i] = p.omega();
+            d.w[i] = dem_.rotates() ? p.omega() : Zero;
             d.Ffluid[i] = Zero;
             d.FcExp[i] = Zero;
             d.spInvM[i] = 0;

@@ -61,6 +61,13 @@ Foam::demIntegrator::demIntegrator
             dict, "rigidMotion", wordList({"free", "held"}), "free"
         ) == "held"
     ),
+    rotation_
+    (
+        sprayGranule::readChoiceOrDefault
+        (
+            dict, "rotation", wordList({"free", "none"}), "free"
+        ) == "free"
+    ),
     vnMax_(0),
     vParticleMax_(0),
     bodyActive_(false),
@@ -97,6 +104,7 @@ Foam::demIntegrator::demIntegrator
     maxSubSteps_(d.maxSubSteps_),
     rayleighFraction_(d.rayleighFraction_),
     holdRigidMotion_(d.holdRigidMotion_),
+    rotation_(d.rotation_),
     vnMax_(d.vnMax_),
     vParticleMax_(0),
     bodyActive_(false),
@@ -213,7 +221,7 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
             {
                 kickF_[i] = 0.5*h*p.invM[i];
                 kickV_[i] = 1/(1 + 0.5*h*p.spInvM[i]);
-                kickT_[i] = 0.5*h*p.invI[i];
+                kickT_[i] = rotation_ ? 0.5*h*p.invI[i] : 0;
             }
         }
 

@@ -56,6 +56,11 @@ Description
     deposition none, walls none and no liquid body (liquidFrameDrag frame
     body): each would take momentum the hold gives back.
 
+    rotation none (default free): the particles do not rotate (eq. 6 of
+    the paper integrates the translation only); their angular velocity
+    stays zero, so the contact torques do nothing and a tangential
+    displacement can be taken up only by sliding, not by rolling.
+
     A pair across processors is evaluated on both sides in the same order
     (I = the smaller identity) from the same numbers, so both sides carry
     the same history bit for bit and the forces are exactly opposite. The
@@ -140,6 +145,11 @@ private:
         //- The particles' rigid motion held at its start of the fluid step
         //  (rigidMotion held)
         bool holdRigidMotion_;
+
+        //- Do the particles rotate? (rotation free; none: eq. 6 as the
+        //  paper prints it, translation only, so a contact's friction
+        //  cannot be undone by rolling)
+        bool rotation_;
 
         //- Work list of the particles' momenta for the hold
         DynamicList<vector> momenta_;
@@ -315,6 +325,12 @@ public:
             bool bodyActive() const
             {
                 return bodyActive_;
+            }
+
+            //- Do the particles rotate (rotation free)?
+            bool rotates() const
+            {
+                return rotation_;
             }
 
             //- Is the particles' rigid motion held (rigidMotion held)?
