@@ -191,14 +191,19 @@ def young_modulus_window():
 # (Hertz and eq. 9 are small-overlap laws; the solver stops at 0.2)
 H_EQ_MAX = 0.1
 
-# The choice (tutorials/singleGranule/README.md says why)
+# The choice (tutorials/singleGranule/README.md says why); below sigma0 the
+# studies dry at c_f = CHOSEN_DC sigma/sigma0 (validation/paperStudies/
+# runGranule), which keeps Pi_v at its sigma0 value
 CHOSEN_MU = 6.5e-3
 CHOSEN_DC = 150.0
 CHOSEN_E = 7e6
 CHOSEN_GAMMA = 20.0
 CHOSEN = [
     ('chosen, sigma0', CHOSEN_MU, CHOSEN_DC, CHOSEN_E, 75e3, 1, 'current', CHOSEN_GAMMA),
-    ('chosen, sigma0/10', CHOSEN_MU, CHOSEN_DC, CHOSEN_E, 75e3, 0.1, 'current', CHOSEN_GAMMA),
+    ('chosen, sigma0/10 at the tutorial\'s speed', CHOSEN_MU, CHOSEN_DC, CHOSEN_E, 75e3, 0.1, 'current',
+     CHOSEN_GAMMA),
+    ('chosen, sigma0/10 (the studies: c_f in proportion to sigma)', CHOSEN_MU, CHOSEN_DC*0.1, CHOSEN_E, 75e3, 0.1,
+     'current', CHOSEN_GAMMA),
     ('chosen, 10 sigma0', CHOSEN_MU, CHOSEN_DC, CHOSEN_E, 75e3, 10, 'current', CHOSEN_GAMMA),
     ('chosen, sigma0, cohesionArea maximum', CHOSEN_MU, CHOSEN_DC, CHOSEN_E, 75e3, 1, 'maximum',
      CHOSEN_GAMMA),

@@ -17,6 +17,12 @@ a miss.
 What the speed changes (tutorials/singleGranule/README.md, regime): U_s and
 Pi_v in proportion to c_f (Pi_v = 0.046 at 150), t_dry/t_snap inversely;
 nothing else of the table.
+
+Also, without a target: the study's sigma0/10 granules at (150, ratio 0.5
+and 1), where runGranule dries at c_f = 15 kg/m^3 (c_f in proportion to
+sigma below sigma0 keeps Pi_v at 0.046), against the same granules at 150
+and 37.5 (variants cf150, cf37.5: Pi_v 0.46 and 0.11), one seed each: rows
+dryingSpeed_s0.1_*, the right panel of dryingSpeed.png.
 """
 import glob
 import math
@@ -47,9 +53,14 @@ def mean_std(xs):
 
 def main():
     gs = []
+    low = []
     for work in sys.argv[1:]:
         for f in sorted(glob.glob(os.path.join(work, "*", "done"))):
             g = paperStudies.granule(os.path.dirname(f))
+            if (g["omegaO"] == 150e3 and abs(g["sigmaFactor"] - 0.1) < 1e-9 and g["ratio"] in (0.5, 1)
+                    and g["seed"] == 1 and str(g.get("variant", "") or "") in ("", "cf150", "cf37.5")):
+                g["cf"] = film_concentration(g)
+                low.append(g)
             if (g["omegaO"] == 150e3 and abs(g["sigmaFactor"] - 1) < 1e-9 and g["ratio"] in (0, 1)
                     and str(g.get("variant", "") or "") in ("", "cf75", "cf37.5")):
                 g["cf"] = film_concentration(g)
@@ -98,27 +109,47 @@ def main():
                         "%.4g difference of the means at c_f %g and %g kg/m^3 (%.4f, %.4f) (target <= 2 x seed "
                         "scatter %.4g)" % (d, slow[0], slow[1], m1, m2, 2 * scatter), d, "<= %.4g" % (2 * scatter),
                         "-", rt)
-    plot(table)
+    for g in sorted(low, key=lambda g: (g["ratio"], -g["cf"])):
+        piv = PI_V_150 * g["cf"] / 150 / g["sigmaFactor"]
+        res.info("dryingSpeed_s0.1_packing_r%g_cf%g" % (g["ratio"], g["cf"]), g["packing"],
+                 "sigma0/10, one seed: hull %.4f, largest cluster %.4f, core/outer %.3f, Pi_v %.3f, exit %s" % (
+                     g["packing"], g["packingCluster"], g["coreRadius"] / g["outerRadius"], piv, g["exit"]),
+                 "no target: the study's speed at sigma0/10 (c_f 15) against 150 and 37.5", "-", g["runtime"])
+    plot(table, low)
     return res.status()
 
 
-def plot(table):
+def decorate(ax, xlabel, ylabel, title):
+    ax.set_xscale("log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+
+
+def plot(table, low):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(6, 4))
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4))
     for ratio, colour in ((0, "C0"), (1, "C3")):
         cfs = sorted(cf for (r, cf) in table if r == ratio)
         for key, style, label in (("packing", "-o", "hull"), ("packingCluster", "--s", "largest cluster")):
             ms = [mean_std([g[key] for g in table[(ratio, cf)]]) for cf in cfs]
             ax.errorbar([PI_V_150 * cf / 150 for cf in cfs], [m for m, _ in ms], yerr=[s for _, s in ms],
                         fmt=style, color=colour, capsize=3, label="ratio %g, %s" % (ratio, label))
-    ax.set_xscale("log")
-    ax.set_xlabel("Pi_v (drying speed: c_f = 37.5, 75, 150 kg/m^3)")
-    ax.set_ylabel("dry packing density (mean and seed scatter)")
-    ax.set_title("omega_o = 150 kN/m^2, sigma0, full granule", fontsize=10)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
+    decorate(ax, "Pi_v (drying speed: c_f = 37.5, 75, 150 kg/m^3)",
+             "dry packing density (mean and seed scatter)",
+             "omega_o = 150 kN/m^2, sigma0, full granule")
+    for ratio, colour in ((0.5, "C2"), (1, "C3")):
+        gs = sorted((g for g in low if g["ratio"] == ratio), key=lambda g: g["cf"])
+        piv = [PI_V_150 * g["cf"] / 150 / g["sigmaFactor"] for g in gs]
+        bx.plot(piv, [g["packing"] for g in gs], "-o", color=colour, label="ratio %g, hull" % ratio)
+        bx.plot(piv, [g["coreRadius"] / g["outerRadius"] for g in gs], ":^", color=colour,
+                label="ratio %g, core/outer" % ratio)
+    decorate(bx, "Pi_v (c_f = 15, 37.5, 150 kg/m^3)", "dry packing density; core radius / outer radius",
+             "omega_o = 150 kN/m^2, sigma0/10, full granule, seed 1")
     fig.tight_layout()
     fig.savefig("dryingSpeed.png", dpi=120)
 
