@@ -18,6 +18,40 @@ sgSet() {
     foamDictionary -entry "$3" -set "$4" "$1/$2" >/dev/null
 }
 
+# sgTutorialValue FILE ENTRY [TUTORIAL]: an entry of a tutorial's dictionary
+# (singleGranule by default), as the cases copied from it start with
+sgTutorialValue() {
+    foamDictionary -entry "$2" -value "$SPRAYGRANULE_DIR/tutorials/${3:-singleGranule}/$1"
+}
+
+# sgRunSolver CASE [NP]: sprayGranuleFoam in CASE, serial (NP = 1, the
+# default) or on NP ranks (decomposePar before, sgReconstructPar of the last
+# time after, both outside the timing), under a 2 h timeout. Writes
+# CASE/runtime (the solver's wall-clock s) and returns the solver's exit
+# code, 1 if the decomposition or the reconstruction failed
+sgRunSolver() {
+    local c="$1" np="${2:-1}" t0 rc
+    if [ "$np" -gt 1 ]; then
+        sgSet "$c" system/decomposeParDict numberOfSubdomains "$np" \
+            && sgSet "$c" system/decomposeParDict coeffs.n "($np 1 1)" \
+            && (cd "$c" && decomposePar -force > log.decomposePar 2>&1) \
+            || return 1
+    fi
+    t0=$(date +%s.%N)
+    if [ "$np" -gt 1 ]; then
+        (cd "$c" && OMPI_MCA_mpi_yield_when_idle=1 timeout 7200 \
+            mpirun -np "$np" sprayGranuleFoam -parallel > log.sprayGranuleFoam 2>&1)
+    else
+        (cd "$c" && timeout 7200 sprayGranuleFoam > log.sprayGranuleFoam 2>&1)
+    fi
+    rc=$?
+    awk "BEGIN{print $(date +%s.%N) - $t0}" > "$c/runtime"
+    if [ "$np" -gt 1 ] && [ "$rc" = 0 ]; then
+        (cd "$c" && sgReconstructPar -latestTime > log.reconstructPar 2>&1) || rc=1
+    fi
+    return $rc
+}
+
 # sgMeshDrop CASE: mesh, 0/ from 0.orig, drop of alpha.water (setAlphaField)
 sgMeshDrop() {
     (cd "$1" && rm -rf 0 && cp -r 0.orig 0 && blockMesh > log.blockMesh 2>&1 \

@@ -12,7 +12,6 @@ set -u
 work="$1"; size="$2"; rounds="$3"; shift 3
 . "$SPRAYGRANULE_DIR/bin/caseTools.sh"
 rg="$SPRAYGRANULE_DIR/validation/paperStudies/runGranule"
-export OMPI_MCA_mpi_yield_when_idle=1
 mkdir -p "$work"
 status=0
 
@@ -34,20 +33,13 @@ walls_s=""; walls_p=""
 for k in $(seq 1 "$rounds"); do
     c="$base"
     if [ "$k" -gt 1 ]; then
-        c=$(fresh "serial$k"); t0=$(date +%s.%N)
-        (cd "$c" && sprayGranuleFoam > log.sprayGranuleFoam 2>&1); rc=$?
-        python3 -c "print($(date +%s.%N) - $t0)" > "$c/runtime"
+        c=$(fresh "serial$k"); sgRunSolver "$c" 1; rc=$?
         (cd "$c" && granuleAnalysis -latestTime -noPlot > log.granuleAnalysis 2>&1)
         echo $rc > "$c/done"
     fi
     walls_s="$walls_s $(cat "$c/runtime")"
-    c=$(fresh "parallel$k")
-    (cd "$c" && decomposePar -force > log.decomposePar 2>&1) || status=1
-    t0=$(date +%s.%N)
-    (cd "$c" && mpirun -np 2 sprayGranuleFoam -parallel > log.sprayGranuleFoam 2>&1); rc=$?
-    python3 -c "print($(date +%s.%N) - $t0)" > "$c/runtime"
-    (cd "$c" && sgReconstructPar -latestTime > log.reconstructPar 2>&1 \
-        && granuleAnalysis -latestTime -noPlot > log.granuleAnalysis 2>&1)
+    c=$(fresh "parallel$k"); sgRunSolver "$c" 2; rc=$?
+    (cd "$c" && granuleAnalysis -latestTime -noPlot > log.granuleAnalysis 2>&1)
     echo $rc > "$c/done"
     walls_p="$walls_p $(cat "$c/runtime")"
 done
