@@ -225,31 +225,49 @@ def cohesive_rest(work, alpha, omegaWet, omegaDry, gamma=5.0):
                         for t, cc in h])
 
 
-def rolling(work, v0=0.01, mu=0.3, kappa=1e3, steps=50):
-    """A sphere launched sliding without spin on the floor under gravity.
+# The floor cases: one sphere on the floor of the box under gravity
+FLOOR_G = 9.81
+FLOOR_G_EFF = FLOOR_G * (1 - 1.0 / RHO)   # OpenFOAM's gravity force has buoyancy (gas 1 kg/m^3)
+FLOOR_X0 = 20e-6
 
-    Sliding friction mu m g decelerates it and spins it up until it rolls
-    at 5/7 v0 after t = 2 v0/(7 mu g) (solid sphere); from then on the
-    contact sticks (v = omega r) and no more energy is lost.
+
+def floor_sphere(work, name, v0, mu, kappa, steps, endTime, **coeffs):
+    """A sphere set on the floor at its Hertz overlap under its weight and
+    launched along x at v0 without spin; returns (history, runtime).
 
     The injector moves a new parcel once under gravity before its first
     collision, so it lands with g dt = 1e-4 m/s; gamma = 20 Pa s damps that
     bounce within ~2% of the sliding time (with less the sphere hops and
     slides only part of the time)."""
-    g = 9.81
-    rhoGas = 1.0
-    gEff = g * (1 - rhoGas / RHO)   # OpenFOAM's gravity force has buoyancy
-    Fn = MASS * gEff
+    Fn = MASS * FLOOR_G_EFF
     hs = (Fn / ((2.0 / 3.0) * EBAR * math.sqrt(R)))**(2.0 / 3.0)
-    tRoll = 2 * v0 / (7 * mu * gEff)
-    deltaT = 1e-5
-    case = os.path.join(work, 'rolling')
+    case = os.path.join(work, name)
     runtime = run_case(
-        case, [((20e-6, Y0, R - hs), (v0, 0, 0), D)],
-        2.5 * tRoll, deltaT, GAMMA=20.0, KAPPA=kappa, MU=mu,
-        WALLMODEL='granularWall', GRAVITY=-g, FORCES='gravity;',
-        STEPS=steps, WRITEINTERVAL=5)
-    h = history(case)
+        case, [((FLOOR_X0, Y0, R - hs), (v0, 0, 0), D)],
+        endTime, 1e-5, GAMMA=20.0, KAPPA=kappa, MU=mu,
+        WALLMODEL='granularWall', GRAVITY=-FLOOR_G, FORCES='gravity;',
+        STEPS=steps, WRITEINTERVAL=5, **coeffs)
+    return history(case), runtime
+
+
+def line_slope(samples):
+    """Least-squares slope of (t, y) samples"""
+    n = len(samples)
+    mt = sum(t for t, _ in samples) / n
+    my = sum(y for _, y in samples) / n
+    return (sum((t - mt) * (y - my) for t, y in samples)
+            / sum((t - mt)**2 for t, _ in samples))
+
+
+def rolling(work, v0=0.01, mu=0.3, kappa=1e3, steps=50):
+    """A sphere launched sliding without spin on the floor under gravity.
+
+    Sliding friction mu m g decelerates it and spins it up until it rolls
+    at 5/7 v0 after t = 2 v0/(7 mu g) (solid sphere); from then on the
+    contact sticks (v = omega r) and no more energy is lost."""
+    gEff = FLOOR_G_EFF
+    tRoll = 2 * v0 / (7 * mu * gEff)
+    h, runtime = floor_sphere(work, 'rolling', v0, mu, kappa, steps, 2.5 * tRoll)
     c = h[-1][1]
     I = 0.4 * MASS * R**2
     v = c['U'][0][0]
@@ -263,12 +281,7 @@ def rolling(work, v0=0.01, mu=0.3, kappa=1e3, steps=50):
     # rate: OpenFOAM's injector moves a new parcel once more within the
     # first fluid step, which shifts the clock of the whole history by up
     # to one step (1% of the sliding time here) but not the rate
-    sl = [(t, vv - wr) for t, vv, wr in series if vv - wr > 0.05 * v0]
-    n = len(sl)
-    mt = sum(t for t, _ in sl) / n
-    md = sum(d for _, d in sl) / n
-    slope = (sum((t - mt) * (d - md) for t, d in sl)
-             / sum((t - mt)**2 for t, _ in sl))
+    slope = line_slope([(t, vv - wr) for t, vv, wr in series if vv - wr > 0.05 * v0])
     tMeet = v0 / -slope
     return dict(v=v, wr=w * R, v0=v0, keRatio=ke / ke0, tRoll=tRoll,
                 tMeet=tMeet, runtime=runtime, series=series, mu=mu, g=gEff)
@@ -279,30 +292,14 @@ def sliding(work, v0=0.01, mu=0.3, kappa=1e3, steps=50):
     prints it: translation only). Nothing spins the sphere up, so friction
     mu m g decelerates it until it stops, after t = v0/(mu g) and a
     distance v0^2/(2 mu g); its angular momentum stays zero."""
-    g = 9.81
-    gEff = g * (1 - 1.0 / RHO)
-    Fn = MASS * gEff
-    hs = (Fn / ((2.0 / 3.0) * EBAR * math.sqrt(R)))**(2.0 / 3.0)
+    gEff = FLOOR_G_EFF
     tStop = v0 / (mu * gEff)
-    case = os.path.join(work, 'sliding')
-    x0 = 20e-6
-    runtime = run_case(
-        case, [((x0, Y0, R - hs), (v0, 0, 0), D)],
-        1.5 * tStop, 1e-5, GAMMA=20.0, KAPPA=kappa, MU=mu,
-        WALLMODEL='granularWall', GRAVITY=-g, FORCES='gravity;',
-        STEPS=steps, WRITEINTERVAL=5, ROTATION='none')
-    h = history(case)
-    series = [(t, cc['U'][0][0]) for t, cc in h]
+    h, runtime = floor_sphere(work, 'sliding', v0, mu, kappa, steps, 1.5 * tStop, ROTATION='none')
     # the deceleration: a line through the samples well inside the slide
-    sl = [(t, v) for t, v in series if 0.1 * v0 < v < 0.9 * v0]
-    n = len(sl)
-    mt = sum(t for t, _ in sl) / n
-    mv = sum(v for _, v in sl) / n
-    slope = (sum((t - mt) * (v - mv) for t, v in sl)
-             / sum((t - mt)**2 for t, _ in sl))
+    slope = line_slope([(t, cc['U'][0][0]) for t, cc in h if 0.1 * v0 < cc['U'][0][0] < 0.9 * v0])
     c = h[-1][1]
     return dict(decel=-slope, muG=mu * gEff,
-                distance=c['positions'][0][0] - x0,
+                distance=c['positions'][0][0] - FLOOR_X0,
                 distanceRef=v0**2 / (2 * mu * gEff),
                 Lmax=max(abs(x) for _, cc in h for x in cc['angularMomentum'][0]),
                 vEnd=abs(c['U'][0][0]), v0=v0, runtime=runtime)
