@@ -36,6 +36,11 @@ import paperStudies  # noqa: E402  (granule(): one granule's figures)
 import sgResults  # noqa: E402
 
 PI_V_150 = 0.046     # Pi_v at c_f = 150 kg/m^3, sigma0 (regime table)
+
+
+def pi_v(cf, sigma_factor=1.0):
+    """Pi_v at film concentration cf [kg/m^3] and sigma/sigma0: U_s/sigma"""
+    return PI_V_150 * cf / 150 / sigma_factor
 SPEEDS = (150.0, 75.0, 37.5)
 
 
@@ -78,7 +83,7 @@ def main():
         table.setdefault((g["ratio"], g["cf"]), []).append(g)
     for (ratio, cf), group in sorted(table.items()):
         pk = [g["packing"] for g in group]
-        core = [g["coreRadius"] / g["outerRadius"] for g in group]
+        core = [g["coreOverOuter"] for g in group]
         cl = [g["packingCluster"] for g in group]
         rt = sum(g["runtime"] for g in group)
         m, s = mean_std(pk)
@@ -88,7 +93,7 @@ def main():
         res.info("dryingSpeed_packing_" + tag, m, "mean %.4f, seed scatter %.4f over %d seeds (%s), largest cluster %.4f +- %.4f, "
                  "core/outer %.3f +- %.3f, Pi_v %.3f, exits %s" % (
                      m, s, len(pk), " ".join("%.4f" % x for x in pk), ml, sl, mc, sc,
-                     PI_V_150 * cf / 150, " ".join(str(g["exit"]) for g in group)),
+                     pi_v(cf), " ".join(str(g["exit"]) for g in group)),
                  "", "-", rt)
 
     # the targets: the two slowest speeds agree within twice the seed scatter
@@ -100,7 +105,7 @@ def main():
             continue
         rt = sum(g["runtime"] for grp in groups for g in grp)
         for q, f in (("packing", lambda g: g["packing"]),
-                     ("coreOverOuter", lambda g: g["coreRadius"] / g["outerRadius"])):
+                     ("coreOverOuter", lambda g: g["coreOverOuter"])):
             (m1, s1), (m2, s2) = (mean_std([f(g) for g in grp]) for grp in groups)
             scatter = math.sqrt(0.5 * (s1 ** 2 + s2 ** 2))
             d = abs(m1 - m2)
@@ -110,10 +115,10 @@ def main():
                         "scatter %.4g)" % (d, slow[0], slow[1], m1, m2, 2 * scatter), d, "<= %.4g" % (2 * scatter),
                         "-", rt)
     for g in sorted(low, key=lambda g: (g["ratio"], -g["cf"])):
-        piv = PI_V_150 * g["cf"] / 150 / g["sigmaFactor"]
+        piv = pi_v(g["cf"], g["sigmaFactor"])
         res.info("dryingSpeed_s0.1_packing_r%g_cf%g" % (g["ratio"], g["cf"]), g["packing"],
                  "sigma0/10, one seed: hull %.4f, largest cluster %.4f, core/outer %.3f, Pi_v %.3f, exit %s" % (
-                     g["packing"], g["packingCluster"], g["coreRadius"] / g["outerRadius"], piv, g["exit"]),
+                     g["packing"], g["packingCluster"], g["coreOverOuter"], piv, g["exit"]),
                  "no target: the study's speed at sigma0/10 (c_f 15) against 150 and 37.5", "-", g["runtime"])
     plot(table, low)
     return res.status()
@@ -137,16 +142,16 @@ def plot(table, low):
         cfs = sorted(cf for (r, cf) in table if r == ratio)
         for key, style, label in (("packing", "-o", "hull"), ("packingCluster", "--s", "largest cluster")):
             ms = [mean_std([g[key] for g in table[(ratio, cf)]]) for cf in cfs]
-            ax.errorbar([PI_V_150 * cf / 150 for cf in cfs], [m for m, _ in ms], yerr=[s for _, s in ms],
+            ax.errorbar([pi_v(cf) for cf in cfs], [m for m, _ in ms], yerr=[s for _, s in ms],
                         fmt=style, color=colour, capsize=3, label="ratio %g, %s" % (ratio, label))
     decorate(ax, "Pi_v (drying speed: c_f = 37.5, 75, 150 kg/m^3)",
              "dry packing density (mean and seed scatter)",
              "omega_o = 150 kN/m^2, sigma0, full granule")
     for ratio, colour in ((0.5, "C2"), (1, "C3")):
         gs = sorted((g for g in low if g["ratio"] == ratio), key=lambda g: g["cf"])
-        piv = [PI_V_150 * g["cf"] / 150 / g["sigmaFactor"] for g in gs]
+        piv = [pi_v(g["cf"], g["sigmaFactor"]) for g in gs]
         bx.plot(piv, [g["packing"] for g in gs], "-o", color=colour, label="ratio %g, hull" % ratio)
-        bx.plot(piv, [g["coreRadius"] / g["outerRadius"] for g in gs], ":^", color=colour,
+        bx.plot(piv, [g["coreOverOuter"] for g in gs], ":^", color=colour,
                 label="ratio %g, core/outer" % ratio)
     decorate(bx, "Pi_v (c_f = 15, 37.5, 150 kg/m^3)", "dry packing density; core radius / outer radius",
              "omega_o = 150 kN/m^2, sigma0/10, full granule, seed 1")
