@@ -15,6 +15,9 @@ Description
 
 \*---------------------------------------------------------------------------*/
 
+#include "symmTensor.H"
+#include "tensor.H"
+#include "Random.H"
 #include <gtest/gtest.h>
 
 #include "contactLaw.H"
@@ -135,6 +138,7 @@ struct impact
     scalar restitution;
     scalar energyRatio;
     scalar maxEnergyError;
+    scalar maxOverlap;
 };
 
 
@@ -160,6 +164,7 @@ impact headOn(const scalar v, const scalar gamma, const scalar nSteps)
     scalar tEnd = -1;
     scalar maxErr = 0;
     scalar hOld = overlap(a, b);
+    scalar hPeak = 0;
 
     for (label step = 0; step < 100*nSteps && tEnd < 0; ++step)
     {
@@ -170,6 +175,7 @@ impact headOn(const scalar v, const scalar gamma, const scalar nSteps)
         t += dt;
 
         const scalar h = overlap(a, b);
+        hPeak = Foam::max(hPeak, h);
         if (hOld <= 0 && h > 0)
         {
             tStart = t - dt*h/(h - hOld);
@@ -199,6 +205,7 @@ impact headOn(const scalar v, const scalar gamma, const scalar nSteps)
     res.energyRatio =
         (0.5*a.m*magSqr(a.v) + 0.5*b.m*magSqr(b.v))/KE0;
     res.maxEnergyError = maxErr;
+    res.maxOverlap = hPeak;
     return res;
 }
 
@@ -206,6 +213,49 @@ impact headOn(const scalar v, const scalar gamma, const scalar nSteps)
 
 
 // * * * * * * * * * * * * * * * Single laws * * * * * * * * * * * * * * * * //
+
+TEST(hertzNormal, impactOverlap)
+{
+    // The energy identity, and the largest overlap of an elastic impact
+    // integrated at 400 steps per contact (sampled: below the peak by
+    // O(1/nSteps^2))
+    const body a = makeBody(Zero, Zero, r0);
+    const scalar mStar = 0.5*a.m;
+    const scalar rBar = 0.5*r0;
+    const scalar Ebar = makeParameters(0, 0, 0, 0).Ebar;
+    const scalar v = 0.2;
+    const scalar hI = hertzImpactOverlap(mStar, rBar, Ebar, v);
+    EXPECT_NEAR(hertzEnergy(Ebar, rBar, hI)/(0.5*mStar*v*v), 1, 1e-12);
+    EXPECT_NEAR(headOn(v, 0, 400).maxOverlap/hI, 1, 1e-4);
+}
+
+
+TEST(viscousDamping, largestEigenvalueBound)
+{
+    // Exact for one contact and for an isotropic tensor, above the largest
+    // eigenvalue (and within 2x of it) for sums of contacts
+    const vector n1(vector(1, 2, -2)/3);
+    EXPECT_NEAR(largestEigenvalueBound(5*sqr(n1)), 5, 1e-12);
+    EXPECT_NEAR(largestEigenvalueBound(symmTensor(3, 0, 0, 3, 0, 3)), 3, 1e-12);
+
+    Random rnd(7);
+    for (label k = 0; k < 200; ++k)
+    {
+        symmTensor D(Zero);
+        const label nC = 1 + k % 12;
+        for (label c = 0; c < nC; ++c)
+        {
+            vector n(rnd.sample01<vector>() - vector::uniform(0.5));
+            n /= mag(n) + VSMALL;
+            D += rnd.sample01<scalar>()*sqr(n);
+        }
+        const scalar exact = cmptMax(eigenValues(D));
+        const scalar bound = largestEigenvalueBound(D);
+        EXPECT_GE(bound, exact*(1 - 1e-12));
+        EXPECT_LE(bound, 2*exact);
+    }
+}
+
 
 TEST(intersectionArea, equalSpheres)
 {

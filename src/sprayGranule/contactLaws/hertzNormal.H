@@ -92,6 +92,20 @@ inline scalar hertzEnergy
 }
 
 
+//- Largest overlap of a head-on elastic impact at speed v [m]: (1/2) m* v^2
+//  = hertzEnergy(h)
+inline scalar hertzImpactOverlap
+(
+    const scalar mStar,
+    const scalar rBar,
+    const scalar Ebar,
+    const scalar v
+)
+{
+    return std::pow(15*mStar*v*v/(8*Ebar*std::sqrt(rBar)), 0.4);
+}
+
+
 //- Hertz contact time of a head-on elastic impact [s]
 //  \param mStar  effective mass m_i m_j/(m_i + m_j) [kg]
 //  \param rBar   effective radius [m]

@@ -25,6 +25,7 @@ SourceFiles
 #define contactLaws_viscousDamping_H
 
 #include "contactData.H"
+#include "symmTensor.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -33,11 +34,30 @@ namespace Foam
 namespace contactLaws
 {
 
+//- The pair's damping coefficient gamma sqrt(rBar h) of eq. 8 [kg/s]
+//  \param gamma  damping coefficient [Pa s]
+inline scalar dampingCoefficient(const contactGeometry& g, const scalar gamma)
+{
+    return gamma*g.sqrtRBar*g.sqrtH;
+}
+
+
+//- An upper bound of the largest eigenvalue of a symmetric positive
+//  semi-definite tensor, tr/3 + sqrt((2/3) |dev|^2) (exact for rank one
+//  and for isotropic tensors): for a particle's damping tensor
+//  sum_j c_ij n n, the step limit of the explicit damping
+inline scalar largestEigenvalueBound(const symmTensor& D)
+{
+    const symmTensor B(dev(D));
+    return tr(D)/3 + std::sqrt((2.0/3.0)*(B && B));
+}
+
+
 //- Damping force on i, eq. 8 [N]
 //  \param gamma  damping coefficient [Pa s]: gamma sqrt(rBar h) dh/dt is N
 inline scalar dampingForceMag(const contactGeometry& g, const scalar gamma)
 {
-    return -gamma*g.sqrtRBar*g.sqrtH*(g.vRel & g.n);
+    return -dampingCoefficient(g, gamma)*(g.vRel & g.n);
 }
 
 

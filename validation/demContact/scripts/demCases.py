@@ -161,25 +161,33 @@ def sep(a, b):
 # Cases
 # --------------------------------------------------------------------------
 
-def head_on(work, v, gamma, steps):
+def approach(v, nFree):
+    """Two equal spheres nFree fluid steps (of t_c/2.5) of free flight
+    apart at relative speed v along x: (t_c, deltaT, xa, xb, t_touch)."""
+    tc = ref.hertz_contact_time(0.5 * MASS, 0.5 * R, EBAR, v)
+    deltaT = tc / 2.5
+    gap = nFree * deltaT * v
+    xa = 0.5 * BOX[0] - R - 0.5 * gap
+    xb = 0.5 * BOX[0] + R + 0.5 * gap
+    return tc, deltaT, xa, xb, gap / v
+
+
+def head_on(work, v, gamma, steps, adaptive=False):
     """Two equal spheres approaching at relative speed v along x.
 
     The contact starts and ends where the free flights before and after
     (fitted to two written steps each) reach a centre distance 2r, so
     the measured duration does not depend on the write interval."""
-    tc = ref.hertz_contact_time(0.5 * MASS, 0.5 * R, EBAR, v)
-    deltaT = tc / 2.5
     # Six written steps of free flight before the contact
-    gap = 6 * deltaT * v
-    xa = 0.5 * BOX[0] - R - 0.5 * gap
-    xb = 0.5 * BOX[0] + R + 0.5 * gap
-    t_touch = gap / v
+    tc, deltaT, xa, xb, t_touch = approach(v, 6)
     endTime = t_touch + 3 * tc + 8 * deltaT
-    case = os.path.join(work, 'headOn_v%g_g%g_N%d' % (v, gamma, steps))
+    case = os.path.join(work, 'headOn_v%g_g%g_N%d%s'
+                        % (v, gamma, steps, '_adaptive' if adaptive else ''))
     runtime = run_case(
         case,
         [((xa, Y0, Z0), (0.5 * v, 0, 0), D), ((xb, Y0, Z0), (-0.5 * v, 0, 0), D)],
-        endTime, deltaT, GAMMA=gamma, STEPS=steps)
+        endTime, deltaT, GAMMA=gamma, STEPS=steps,
+        ADAPTIVE='yes' if adaptive else 'no')
     h = history(case)
     s = [(t, sep(c['positions'][0], c['positions'][1]) - D) for t, c in h]
     pre = [p for p in s if p[1] > 0 and p[0] < t_touch]
@@ -197,6 +205,38 @@ def head_on(work, v, gamma, steps):
     spc = tc / (deltaT / nsub)
     return dict(duration=tout - tin, tc=tc, e=vout / vin, keRatio=ke / ke0,
                 stepsPerContact=spc, runtime=runtime)
+
+
+def overdamped(work, v, gamma, adaptive, dampingSteps=1.25):
+    """An overdamped head-on pair (damping time far below the contact
+    time): its final overlap and approach speed, 3 contact times after the
+    touch, and the largest kinetic energy it had. The damping of eq. 8 is
+    explicit; a collision step above the damping time (not the contact
+    time) makes it gain energy instead."""
+    tc, deltaT, xa, xb, t_touch = approach(v, 4)
+    endTime = t_touch + 3 * tc
+    case = os.path.join(work, 'overdamped_v%g_g%g_%s'
+                        % (v, gamma, ('adaptive%g' % dampingSteps) if adaptive
+                           else 'fixed'))
+    runtime = run_case(
+        case,
+        [((xa, Y0, Z0), (0.5 * v, 0, 0), D), ((xb, Y0, Z0), (-0.5 * v, 0, 0), D)],
+        endTime, deltaT, GAMMA=gamma, STEPS=50,
+        ADAPTIVE='yes' if adaptive else 'no', DAMPINGSTEPS=dampingSteps)
+    h = history(case)
+    # The touch from the last written step of free flight
+    s = [(t, sep(cc['positions'][0], cc['positions'][1]) - D) for t, cc in h]
+    tw, sw = [q for q in s if q[1] > 0][-1]
+    t_touch = tw + sw / v
+    c = h[-1][1]
+    hEnd = D - sep(c['positions'][0], c['positions'][1])
+    vEnd = c['U'][0][0] - c['U'][1][0]
+    keMax = max(sum(0.5 * MASS * sum(x * x for x in u) for u in cc['U'])
+                for _, cc in h)
+    hRef, vRef = ref.impact_state(MASS, R, EBAR, gamma, v, h[-1][0] - t_touch)
+    return dict(h=hEnd, hRef=hRef, v=vEnd, vRef=vRef,
+                keMaxRatio=keMax / (2 * 0.5 * MASS * (0.5 * v)**2),
+                runtime=runtime)
 
 
 def cohesive_rest(work, alpha, omegaWet, omegaDry, gamma=5.0):

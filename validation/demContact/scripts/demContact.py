@@ -23,7 +23,7 @@ import time
 import reference as ref
 import demCases
 from demCases import (EBAR, HERE, MASS, R, agglomerate, bad_input, cohesive_rest, head_on,
-                      rolling, sep, sliding)
+                      overdamped, rolling, sep, sliding)
 from demPlots import plots, plotAgglomerate
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
@@ -124,11 +124,43 @@ def verification(a, work, rep, out, engine):
         rep.check(pre + 'damped e at v = %g m/s vs series' % v, r['e'], eSer, 0.01,
                   '-', r['runtime'],
                   what='(Ramirez et al. 1999 series, x = %.3f)' % x)
+    if engine:
+        # The adaptive step across fluid steps: a contact that separates
+        # at the start of a fluid step once got a first sub-step sized by
+        # the free particles (e 0.965 instead of 0.824)
+        r = head_on(work, 0.2, gamma, 50, adaptive=True)
+        eRef = ref.restitution(MASS, R, EBAR, gamma, 0.2, steps=20000)
+        rep.check(pre + 'damped e at v = 0.2 m/s, adaptive step', r['e'], eRef,
+                  0.01, '-', r['runtime'],
+                  what='(reference: 20000 steps/contact)')
     if len(damped) > 1:
         mono = all(damped[i + 1]['e'] < damped[i]['e']
                    for i in range(len(damped) - 1))
         rep.verdict(pre + 'damped e falls with impact speed', mono,
                     ', '.join('%.4f' % d['e'] for d in damped))
+
+    # 2b. Overdamped pair (gamma 3000 Pa s: the damping time is ~1/100 of
+    #     the contact time; a step of t_c/50 made the explicit damping gain
+    #     energy until the step was bounded by it): the overlap 3 contact
+    #     times on against the fine-step reference. The fixed step resolves
+    #     the damping time (6 c/m* at the impact's overlap: 1 %); the
+    #     adaptive one at its default dampingResolutionSteps 1.25 keeps it
+    #     stable, and the impact's transient is first order in the steps
+    #     per damping time (16.7 / 9.2 / 4.8 / 2.5 / 1.3 % at 1.25 / 2.5 /
+    #     5 / 10 / 20, measured): 20 % at 1.25, 2 % at 20
+    variants = [(False, 1.25, 0.01)]
+    if engine:
+        variants += [(True, 1.25, 0.2), (True, 20, 0.02)]
+    for adaptive, nDamp, tol in variants:
+        r = overdamped(work, 0.2, 3000.0, adaptive, nDamp)
+        tag = pre + 'overdamped%s' % (
+            (' adaptive, %g steps per damping time' % nDamp) if adaptive
+            else '')
+        rep.check(tag + ' overlap after 3 t_c', r['h'], r['hRef'], tol, 'm',
+                  r['runtime'], what='(reference: 20000 steps/contact)')
+        rep.verdict(tag + ' kinetic energy never above the start',
+                    r['keMaxRatio'] <= 1 + 1e-9,
+                    'largest written/initial %.6g' % r['keMaxRatio'])
 
     # 3. Cohesive pair at rest (dry, alpha = 0), and the pull-off force
     wet, dry = 20e3, 150e3

@@ -15,7 +15,8 @@ template = os.path.join(here, '..', 'cases', 'pair')
 defaults = dict(E='1e7', NU='0.3', GAMMA='0', KAPPA='0', MU='0',
                 OMEGAWET='0', OMEGADRY='0', STEPS='50', WALLMODEL='noWall',
                 ALPHA='uniform 0', GRAVITY='0', FORCES='', WRITEINTERVAL='1',
-                COLLISIONMODEL='pairCollision', ROTATION='free')
+                COLLISIONMODEL='pairCollision', ROTATION='free',
+                ADAPTIVE='no', DAMPINGSTEPS='1.25')
 
 
 def make(case, app, endTime, deltaT, parts, *keyValues):

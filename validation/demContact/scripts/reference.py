@@ -85,6 +85,26 @@ def restitution(m, r, Ebar, gamma, v, steps=20000):
     raise RuntimeError('no separation')
 
 
+def impact_state(m, r, Ebar, gamma, v, t, steps=20000):
+    """Overlap h [m] and approach speed dh/dt [m/s] at time t [s] after
+    the touch of a head-on impact of two equal spheres (as restitution()),
+    integrated with velocity Verlet at 'steps' steps per Hertz contact time;
+    (h, dh/dt) at the separation if they separate before t."""
+    mStar = 0.5 * m
+    rBar = 0.5 * r
+    dt = hertz_contact_time(mStar, rBar, Ebar, v) / steps
+    h, hd, a = 0.0, v, 0.0
+    for _ in range(int(round(t / dt))):
+        hd_half = hd + 0.5 * dt * a
+        h += dt * hd_half
+        if h <= 0:
+            return 0.0, hd_half
+        F = hertz(Ebar, rBar, h) + gamma * math.sqrt(rBar * h) * hd_half
+        a = -F / mStar
+        hd = hd_half + 0.5 * dt * a
+    return h, hd
+
+
 def restitution_series(m, r, Ebar, gamma, v):
     """Restitution of viscoelastic spheres as a series in x ~ v^(1/5):
     Ramirez, Poeschel, Brilliantov, Schwager, PRE 60 (1999) 4465 (first two

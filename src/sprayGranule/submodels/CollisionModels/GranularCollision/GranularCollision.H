@@ -57,6 +57,7 @@ Usage
             maxSubSteps 100000; // optional
             adaptiveSubSteps no; // optional
             rayleighFraction 0.2; // optional, adaptive only (default: none)
+            dampingResolutionSteps 1.25; // optional, adaptive only
             walls       none;   // or planes
             wallCoeffs          // optional, walls planes only
             {
@@ -76,6 +77,7 @@ Usage
         maxSubSteps | most DEM sub-steps per fluid step    | no  | 1000000
         adaptiveSubSteps | step from the current contacts  | no  | no
         rayleighFraction | largest step / Rayleigh time (adaptive) | no | none
+        dampingResolutionSteps | steps per damping time of eq. 8, 1.25 to 1e6 (adaptive) | no | 1.25
         walls       | none or planes (flat wall patches)   | no  | none
         wallCoeffs  | particle-wall coefficients           | no  | the pair ones
     \endtable

@@ -180,11 +180,24 @@ Foam::label Foam::subCycleChoice::nSubCycles
     }
 
     const scalar tc = contactLaws::hertzContactTime(mStar, rBar, Ebar, v);
+
+    // The explicit damping of eq. 8 is stable while h sum_j c_ij/m_i <= 1
+    // (demIntegrator.H); at the overlap an impact at v reaches, with up to
+    // 12 partners of the smallest pair's size, sum_j c_ij/m_i <= 6 c/m*
+    const scalar hImpact =
+        contactLaws::hertzImpactOverlap(mStar, rBar, Ebar, v);
+    const scalar cDamp =
+        coeffs_.parameters(0, 0).gamma*std::sqrt(rBar*hImpact);
+    const scalar nDamp = deltaT*6*cDamp/mStar;
+
     const label n =
         max
         (
             label(1),
-            label(ceil(deltaT*coeffs_.collisionResolutionSteps()/tc))
+            label
+            (
+                ceil(max(deltaT*coeffs_.collisionResolutionSteps()/tc, nDamp))
+            )
         );
 
     if (n != nSubCyclesOld_)
@@ -196,7 +209,8 @@ Foam::label Foam::subCycleChoice::nSubCycles
             << " m/s (v_max " << vRef_ << ", v_cohesive " << vCoh
             << "), Rayleigh time " << tR << " s" << nl
             << "    nSubCycles = " << n << ", collision step " << deltaT/n
-            << " s = t_c/" << tc*n/deltaT << endl;
+            << " s = t_c/" << tc*n/deltaT << ", damping time "
+            << mStar/(6*cDamp + VSMALL) << " s" << endl;
 
         if (deltaT/n > tR)
         {

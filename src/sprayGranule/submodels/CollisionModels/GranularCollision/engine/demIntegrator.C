@@ -54,6 +54,15 @@ Foam::demIntegrator::demIntegrator
             "optional: no such cap)"
         )
     ),
+    dampingResolutionSteps_
+    (
+        sprayGranule::readScalarInRangeOrDefault
+        (
+            dict, "dampingResolutionSteps", 1.25, 1.25, true, 1e6, true,
+            "1.25 <= dampingResolutionSteps <= 1e6 (adaptive steps per "
+            "damping time of eq. 8; 1.25 keeps the explicit damping stable)"
+        )
+    ),
     holdRigidMotion_
     (
         sprayGranule::readChoiceOrDefault
@@ -70,6 +79,7 @@ Foam::demIntegrator::demIntegrator
     ),
     vnMax_(0),
     vParticleMax_(0),
+    dampingRateMax_(0),
     bodyActive_(false),
     walls_(mesh, dict)
 {
@@ -103,10 +113,12 @@ Foam::demIntegrator::demIntegrator
     minSubSteps_(d.minSubSteps_),
     maxSubSteps_(d.maxSubSteps_),
     rayleighFraction_(d.rayleighFraction_),
+    dampingResolutionSteps_(d.dampingResolutionSteps_),
     holdRigidMotion_(d.holdRigidMotion_),
     rotation_(d.rotation_),
     vnMax_(d.vnMax_),
     vParticleMax_(0),
+    dampingRateMax_(0),
     bodyActive_(false),
     walls_(d.walls_)
 {}
@@ -121,7 +133,8 @@ std::size_t Foam::demIntegrator::memoryBytes() const
       + halo_.memoryBytes() + walls_.memoryBytes() + surface_.memoryBytes()
       + demMemory::bytes(kickF_) + demMemory::bytes(kickV_)
       + demMemory::bytes(kickT_) + demMemory::bytes(kickA_)
-      + demMemory::bytes(kickB_) + demMemory::bytes(momenta_);
+      + demMemory::bytes(kickB_) + demMemory::bytes(momenta_)
+      + demMemory::bytes(dampingTensor_);
 }
 
 
@@ -153,6 +166,9 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
     const label nBuilds0 = list_.nBuilds();
     const scalar capCoupled = surface_.coupled();
 
+    // The adaptive step without the damping's bound
+    scalar hContact = 0;
+
     if (adaptive)
     {
         // The approach speeds of the new list, for the first step
@@ -163,6 +179,18 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
             v2 = max(v2, magSqr(p.v[i]));
         }
         vParticleMax_ = sqrt(v2);
+
+        // The damping for the first step, with the contacts that can start
+        // within two steps of the size the rest gives (the same on every
+        // processor)
+        if (parallel)
+        {
+            reduce(vnMax_, maxOp<scalar>());
+            reduce(vParticleMax_, maxOp<scalar>());
+        }
+        dampingRateMax_ = 0;
+        adaptiveStep(deltaT, b, hContact);
+        dampingRateMax_ = dampingRate(2*hContact);
     }
 
     // The rigid motion to hold (rigidMotion held)
@@ -193,8 +221,9 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
             {
                 reduce(vnMax_, maxOp<scalar>());
                 reduce(vParticleMax_, maxOp<scalar>());
+                reduce(dampingRateMax_, maxOp<scalar>());
             }
-            h = adaptiveStep(deltaT, b);
+            h = adaptiveStep(deltaT, b, hContact);
             if (tSub + h >= deltaT*(1 - SMALL))
             {
                 h = deltaT - tSub;
@@ -282,7 +311,8 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
         }
 
         // The stored energy at the end of the step for the next choice
-        nContacts = evaluateForces(h, last && !adaptive, adaptive);
+        nContacts =
+            evaluateForces(h, last && !adaptive, adaptive, 2*hContact);
 
         if (bodyActive_)
         {

@@ -31,8 +31,20 @@ Description
     of the touching or approaching pairs of the list, the speed of an
     impact that stores the largest contact's elastic energy (a preloaded
     contact at rest oscillates like one) and the cohesive-well speed, over
-    collisionResolutionSteps; no particle moves more than a tenth of the
-    smallest radius in a step (a fast particle outside every contact);
+    collisionResolutionSteps; no step longer than the shortest damping time
+    m_i/lambda_max(D_i) over dampingResolutionSteps (default and least
+    1.25) of eq. 8's damping, D_i = sum_j c_ij n n
+    over particle i's contacts, c_ij = gamma sqrt(rBar h) (the damping is
+    explicit and stable while h lambda < ~1.9 for every eigenvalue lambda
+    of M^-1 C, and v.C v <= 2 sum_i v_i.D_i v_i bounds those by
+    2 max_i lambda_max(D_i)/m_i; a pair approaching adds what its c/m
+    grows by within two steps at its approach speed, so that a contact
+    starting within a step is damped stably from its first step; an
+    overdamped contact, as small particles have (the damping time
+    falls as r^2, the contact time as r), otherwise gains energy every
+    step); no particle moves more than a
+    tenth of the smallest radius in a step (a fast particle outside every
+    contact);
     optionally capped by rayleighFraction times the Rayleigh time; within
     the minSubSteps/maxSubSteps bounds. The last step of a fluid step is
     shortened to end on it. One outlier's speed away from every contact
@@ -142,6 +154,10 @@ private:
         //- Largest sub-step as a fraction of the Rayleigh time (adaptive)
         scalar rayleighFraction_;
 
+        //- Adaptive steps per damping time m_i/lambda_max(D_i) (>= 1.25:
+        //  stable; more resolve an overdamped contact's transient)
+        scalar dampingResolutionSteps_;
+
         //- The particles' rigid motion held at its start of the fluid step
         //  (rigidMotion held)
         bool holdRigidMotion_;
@@ -160,6 +176,14 @@ private:
 
         //- Largest particle speed after the last sub-step [m/s]
         scalar vParticleMax_;
+
+        //- Each own particle's damping tensor sum_j c_ij n n over its
+        //  contacts, c_ij = gamma sqrt(rBar h) of eq. 8 [kg/s] (adaptive),
+        //  and the largest bound of its eigenvalues over the particle's
+        //  mass at the last evaluation, plus what a contact about to start
+        //  can add [1/s]: the explicit damping's stability limit
+        DynamicList<symmTensor> dampingTensor_;
+        scalar dampingRateMax_;
 
         //- The liquid as a rigid body that the drag in the liquid's frame
         //  (liquidFrameDrag) couples to every particle, integrated
@@ -190,7 +214,8 @@ private:
 
         //- The law for the pair I, J with history hist; false (history
         //  cleared, the approach speed noted in vn2Max when adaptive) when
-        //  apart
+        //  apart. Adaptive, a pair apart that can touch within 'reach' [s]
+        //  notes the damping rate its impact can reach in newRate
         inline bool pairContact
         (
             const label I,
@@ -199,21 +224,50 @@ private:
             const scalar dt,
             pairHistory& hist,
             const bool adaptive,
+            const scalar reach,
             scalar& vn2Max,
+            scalar& newRate,
             contactLaws::contactGeometry& g,
             contactLaws::contactForce& cf
+        ) const;
+
+        //- What the damping rate c/m of eq. 8 [1/s] (m the lighter one's
+        //  mass) of the pair I, J grows by from overlap h to h + dh [m]
+        scalar reachDampingRate
+        (
+            const label I,
+            const label J,
+            const scalar h,
+            const scalar dh
+        ) const;
+
+        //- A touching pair's share of the step limit: c n n into the
+        //  damping tensors D of I and (own) J, and, while it approaches,
+        //  what its c/m grows by within reach [s] into newRate
+        void contactDamping
+        (
+            const label I,
+            const label J,
+            const bool ownJ,
+            const contactLaws::contactGeometry& g,
+            const scalar gamma,
+            const scalar reach,
+            UList<symmTensor>& D,
+            scalar& newRate
         ) const;
 
         //- Add the contact forces and torques at the current state to F
         //  and T (which hold the fluid force and zero on entry); the
         //  histories advance by dt. With note, every contact's stored
-        //  elastic energy goes to the sub-cycle choice. Returns the number
-        //  of touching pairs
+        //  elastic energy goes to the sub-cycle choice. Adaptive, the
+        //  damping rate counts the pairs that can touch within reach [s].
+        //  Returns the number of touching pairs
         label evaluateForces
         (
             const scalar dt,
             const bool note,
-            const bool adaptive
+            const bool adaptive,
+            const scalar reach
         );
 
         //- The half-kick of every own particle's velocity by h/2 with the
@@ -228,15 +282,24 @@ private:
             const bool parallel
         );
 
-        //- Largest approach speed of the list's pairs (the adaptive first
-        //  step)
+        //- Largest normal speed of the list's pairs, as evaluateForces
+        //  has it (the adaptive first step) [m/s]
         scalar approachSpeed() const;
 
-        //- Adaptive sub-step from vnMax_ within the user bounds
+        //- Largest damping rate lambda_max(D_i)/m_i (bounded above) of the
+        //  own particles at the current positions, plus the largest growth
+        //  of a pair's c/m within reach [s], touching or about to
+        //  (the adaptive first step) [1/s]
+        scalar dampingRate(const scalar reach) const;
+
+        //- Adaptive sub-step from vnMax_ and dampingRateMax_ within the
+        //  user bounds; hContact: the step without the damping's bound
+        //  (which sizes the reach of a contact about to start)
         scalar adaptiveStep
         (
             const scalar deltaT,
-            const adaptiveBounds& b
+            const adaptiveBounds& b,
+            scalar& hContact
         ) const;
 
 

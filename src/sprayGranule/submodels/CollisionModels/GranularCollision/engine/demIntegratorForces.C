@@ -12,6 +12,50 @@ Description
 #include "demIntegrator.H"
 #include "PstreamReduceOps.H"
 
+Foam::scalar Foam::demIntegrator::reachDampingRate
+(
+    const label I,
+    const label J,
+    const scalar h,
+    const scalar dh
+) const
+{
+    const demParticles& p = particles_;
+    const scalar rBar = p.r[I]*p.r[J]/(p.r[I] + p.r[J]);
+    return
+        coeffs_.parameters(0, 0).gamma*std::sqrt(rBar)
+       *(std::sqrt(h + dh) - std::sqrt(h))*max(p.invM[I], p.invM[J]);
+}
+
+
+void Foam::demIntegrator::contactDamping
+(
+    const label I,
+    const label J,
+    const bool ownJ,
+    const contactLaws::contactGeometry& g,
+    const scalar gamma,
+    const scalar reach,
+    UList<symmTensor>& D,
+    scalar& newRate
+) const
+{
+    const symmTensor Dij(contactLaws::dampingCoefficient(g, gamma)*sqr(g.n));
+    D[I] += Dij;
+    if (ownJ)
+    {
+        D[J] += Dij;
+    }
+
+    // What it adds to the damping in D while it approaches for reach
+    const scalar vn = -(g.vRel & g.n);
+    if (vn > 0)
+    {
+        newRate = max(newRate, reachDampingRate(I, J, g.h, vn*reach));
+    }
+}
+
+
 inline bool Foam::demIntegrator::pairContact
 (
     const label I,
@@ -20,7 +64,9 @@ inline bool Foam::demIntegrator::pairContact
     const scalar dt,
     pairHistory& hist,
     const bool adaptive,
+    const scalar reach,
     scalar& vn2Max,
+    scalar& newRate,
     contactLaws::contactGeometry& g,
     contactLaws::contactForce& cf
 ) const
@@ -43,6 +89,14 @@ inline bool Foam::demIntegrator::pairContact
             if (dv < 0)
             {
                 vn2Max = max(vn2Max, dv*dv/d2);
+
+                // A contact about to start within reach: its damping
+                const scalar d = sqrt(d2);
+                const scalar dh = -dv/d*reach - (d - rSum);
+                if (dh > 0)
+                {
+                    newRate = max(newRate, reachDampingRate(I, J, 0, dh));
+                }
             }
         }
         return false;
@@ -70,7 +124,8 @@ Foam::label Foam::demIntegrator::evaluateForces
 (
     const scalar dt,
     const bool note,
-    const bool adaptive
+    const bool adaptive,
+    const scalar reach
 )
 {
     demParticles& p = particles_;
@@ -85,6 +140,16 @@ Foam::label Foam::demIntegrator::evaluateForces
     label nContacts = 0;
     scalar vn2Max = 0;
     scalar e2Max = 0;
+    scalar newRate = 0;
+    if (adaptive)
+    {
+        dampingTensor_.setSize(n);
+        dampingTensor_ = Zero;
+    }
+    else
+    {
+        dampingTensor_.clear();
+    }
 
     // The law's coefficients without the cohesion, which depends on the
     // pair's alpha (set in pairContact)
@@ -101,7 +166,14 @@ Foam::label Foam::demIntegrator::evaluateForces
         {
             const label j = nbr[k];
 
-            if (!pairContact(i, j, par, dt, hist[k], adaptive, vn2Max, g, cf))
+            if
+            (
+                !pairContact
+                (
+                    i, j, par, dt, hist[k], adaptive, reach, vn2Max, newRate,
+                    g, cf
+                )
+            )
             {
                 continue;
             }
@@ -120,6 +192,11 @@ Foam::label Foam::demIntegrator::evaluateForces
                     (
                         e2Max,
                         (cf.Fe & g.n)*g.h*(p.invM[i] + p.invM[j])
+                    );
+                    contactDamping
+                    (
+                        i, j, true, g, par.gamma, reach, dampingTensor_,
+                        newRate
                     );
                 }
                 if (note)
@@ -151,7 +228,7 @@ Foam::label Foam::demIntegrator::evaluateForces
                 !pairContact
                 (
                     swap ? j : i, swap ? i : j, par, dt, haloHist[k],
-                    adaptive, vn2Max, g, cf
+                    adaptive, reach, vn2Max, newRate, g, cf
                 )
             )
             {
@@ -172,6 +249,12 @@ Foam::label Foam::demIntegrator::evaluateForces
                     (
                         e2Max,
                         (cf.Fe & g.n)*g.h*(p.invM[i] + p.invM[j])
+                    );
+                    // (vRel and n both flip with the order of the pair)
+                    contactDamping
+                    (
+                        i, j, false, g, par.gamma, reach, dampingTensor_,
+                        newRate
                     );
                 }
 
@@ -197,9 +280,20 @@ Foam::label Foam::demIntegrator::evaluateForces
         p.T[i] += TI;
     }
 
-    walls_.addForces(p, dt, note, vn2Max);
+    walls_.addForces(p, dt, note, vn2Max, dampingTensor_);
 
     vnMax_ = sqrt(max(vn2Max, 0.8*e2Max));
+
+    scalar rate = 0;
+    forAll(dampingTensor_, i)
+    {
+        rate = max
+        (
+            rate,
+            contactLaws::largestEigenvalueBound(dampingTensor_[i])*p.invM[i]
+        );
+    }
+    dampingRateMax_ = rate + newRate;
 
     return nContacts;
 }

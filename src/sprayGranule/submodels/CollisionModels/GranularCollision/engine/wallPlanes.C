@@ -218,7 +218,8 @@ void Foam::wallPlanes::addForces
     demParticles& p,
     const scalar dt,
     const bool note,
-    scalar& vn2Max
+    scalar& vn2Max,
+    UList<symmTensor>& dampingTensor
 )
 {
     const label nW = size();
@@ -254,14 +255,17 @@ void Foam::wallPlanes::addForces
                 Zero
             );
 
+        const contactLaws::contactParameters par
+        (
+            wc.parameters(p.alpha[i], p.alpha[i])
+        );
         const contactLaws::contactForce cf =
-            contactLaws::contactLaw
-            (
-                g,
-                wc.parameters(p.alpha[i], p.alpha[i]),
-                dt,
-                xi
-            );
+            contactLaws::contactLaw(g, par, dt, xi);
+        if (dampingTensor.size())
+        {
+            dampingTensor[i] +=
+                contactLaws::dampingCoefficient(g, par.gamma)*sqr(g.n);
+        }
 
         p.F[i] += cf.total();
         p.T[i] += (-p.r[i]*g.n) ^ cf.Ft;

@@ -153,13 +153,16 @@ public:
             //- Add the wall contact forces and torques to p.F, p.T (the
             //  history advances by dt) and note the largest normal speed
             //  squared in vn2Max; with note, every contact's stored energy
-            //  goes to the sub-cycle choice
+            //  goes to the sub-cycle choice; a non-empty dampingTensor gets
+            //  each contact's c n n, c the damping coefficient of eq. 8
+            //  [kg/s]
             void addForces
             (
                 demParticles& p,
                 const scalar dt,
                 const bool note,
-                scalar& vn2Max
+                scalar& vn2Max,
+                UList<symmTensor>& dampingTensor
             );
 };
 
