@@ -232,11 +232,13 @@ private:
         ) const;
 
         //- What the damping rate c/m of eq. 8 [1/s] (m the lighter one's
-        //  mass) of the pair I, J grows by from overlap h to h + dh [m]
+        //  mass) of the pair I, J with damping coefficient gamma [Pa s]
+        //  grows by from overlap h to h + dh [m]
         scalar reachDampingRate
         (
             const label I,
             const label J,
+            const scalar gamma,
             const scalar h,
             const scalar dh
         ) const;

@@ -16,6 +16,7 @@ Foam::scalar Foam::demIntegrator::reachDampingRate
 (
     const label I,
     const label J,
+    const scalar gamma,
     const scalar h,
     const scalar dh
 ) const
@@ -23,7 +24,7 @@ Foam::scalar Foam::demIntegrator::reachDampingRate
     const demParticles& p = particles_;
     const scalar rBar = p.r[I]*p.r[J]/(p.r[I] + p.r[J]);
     return
-        coeffs_.parameters(0, 0).gamma*std::sqrt(rBar)
+        gamma*std::sqrt(rBar)
        *(std::sqrt(h + dh) - std::sqrt(h))*max(p.invM[I], p.invM[J]);
 }
 
@@ -51,7 +52,7 @@ void Foam::demIntegrator::contactDamping
     const scalar vn = -(g.vRel & g.n);
     if (vn > 0)
     {
-        newRate = max(newRate, reachDampingRate(I, J, g.h, vn*reach));
+        newRate = max(newRate, reachDampingRate(I, J, gamma, g.h, vn*reach));
     }
 }
 
@@ -84,7 +85,7 @@ inline bool Foam::demIntegrator::pairContact
 
         if (adaptive)
         {
-            // Approach speed of a near pair, squared, no root
+            // Approach speed of a near pair, squared
             const scalar dv = (p.v[I] - p.v[J]) & dx;
             if (dv < 0)
             {
@@ -95,7 +96,10 @@ inline bool Foam::demIntegrator::pairContact
                 const scalar dh = -dv/d*reach - (d - rSum);
                 if (dh > 0)
                 {
-                    newRate = max(newRate, reachDampingRate(I, J, 0, dh));
+                    newRate = max
+                    (
+                        newRate, reachDampingRate(I, J, par.gamma, 0, dh)
+                    );
                 }
             }
         }

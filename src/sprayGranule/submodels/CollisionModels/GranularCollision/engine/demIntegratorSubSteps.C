@@ -92,7 +92,7 @@ Foam::scalar Foam::demIntegrator::dampingRate(const scalar reach) const
             const scalar dh = vn*reach - (d - p.r[i] - p.r[j]);
             if (dh > 0)
             {
-                newRate = max(newRate, reachDampingRate(i, j, 0, dh));
+                newRate = max(newRate, reachDampingRate(i, j, gamma, 0, dh));
             }
         }
         else
