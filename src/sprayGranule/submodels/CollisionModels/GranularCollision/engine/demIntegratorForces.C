@@ -57,7 +57,10 @@ void Foam::demIntegrator::contactDamping
 }
 
 
-inline bool Foam::demIntegrator::pairContact
+// Inlined into evaluateForces' two loops: called once per listed pair and
+// sub-step, the out-of-line call (through the PLT) passed g and cf through
+// memory
+__attribute__((always_inline)) inline bool Foam::demIntegrator::pairContact
 (
     const label I,
     const label J,

@@ -230,6 +230,9 @@ void Foam::wallPlanes::addForces
 
     const contactLawCoeffs& wc = coeffsPtr_();
 
+    // The law's coefficients once; the cohesion per contact (its alpha)
+    contactLaws::contactParameters par(wc.parameters(0, 0));
+
     forAll(candidates_, k)
     {
         const label iw = candidates_[k];
@@ -255,9 +258,9 @@ void Foam::wallPlanes::addForces
                 Zero
             );
 
-        const contactLaws::contactParameters par
+        par.omega = contactLaws::effectiveCohesion
         (
-            wc.parameters(p.alpha[i], p.alpha[i])
+            p.alpha[i], p.alpha[i], wc.omegaWet(), wc.omegaDry()
         );
         const contactLaws::contactForce cf =
             contactLaws::contactLaw(g, par, dt, xi);
