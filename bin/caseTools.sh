@@ -28,9 +28,7 @@ sgTutorialValue() {
 # default) or on NP ranks (decomposePar before, sgReconstructPar of the last
 # time after, both outside the timing), under a 2 h timeout. Writes
 # CASE/runtime (the solver's wall-clock s) and returns the solver's exit
-# code, 1 if the decomposition or the reconstruction failed. A waiting rank
-# yields its core (the machine may be shared) unless SG_MPI_YIELD=0, Open
-# MPI's own default for ranks that have a core each
+# code, 1 if the decomposition or the reconstruction failed
 sgRunSolver() {
     local c="$1" np="${2:-1}" t0 rc
     if [ "$np" -gt 1 ]; then
@@ -41,7 +39,7 @@ sgRunSolver() {
     fi
     t0=$(date +%s.%N)
     if [ "$np" -gt 1 ]; then
-        (cd "$c" && OMPI_MCA_mpi_yield_when_idle="${SG_MPI_YIELD:-1}" timeout 7200 \
+        (cd "$c" && OMPI_MCA_mpi_yield_when_idle=1 timeout 7200 \
             mpirun -np "$np" sprayGranuleFoam -parallel > log.sprayGranuleFoam 2>&1)
     else
         (cd "$c" && timeout 7200 sprayGranuleFoam > log.sprayGranuleFoam 2>&1)

@@ -10,9 +10,6 @@
 # SPEEDUP_TARGET is set: the quick test reports it).
 set -u
 work="$1"; size="$2"; rounds="$3"; shift 3
-# The machine is idle and each rank has a core: Open MPI's default busy
-# polling, not the shared machine's yield (caseTools.sh)
-export SG_MPI_YIELD="${SG_MPI_YIELD:-0}"
 . "$SPRAYGRANULE_DIR/bin/caseTools.sh"
 rg="$SPRAYGRANULE_DIR/validation/paperStudies/runGranule"
 mkdir -p "$work"
