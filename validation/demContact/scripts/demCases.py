@@ -290,6 +290,29 @@ def floor_sphere(work, name, v0, mu, kappa, steps, endTime, **coeffs):
     return history(case), runtime
 
 
+def wall_hit(work, interaction, v=1.0, deltaT=1e-6, endTime=8e-5):
+    """A sphere launched at v along -x from 3 r off the x = 0 wall patch,
+    with standardWallInteraction's type interaction (rebound or escape)
+    and no wall contact law (walls none, noWall): the patch interaction
+    alone turns or removes it. Returns the last written cloud with a parcel,
+    its time, the log's escape count and last parcel count, the number
+    of "hit a boundary face" warnings and the run time."""
+    case = os.path.join(work, 'wallHit_' + interaction)
+    runtime = run_case(
+        case, [((3 * R, Y0, Z0), (-v, 0, 0), D)], endTime, deltaT,
+        PATCHMODEL='standardWallInteraction', WALLINTERACTION=interaction,
+        WRITEINTERVAL=10)
+    log = open(os.path.join(case, 'log.sprayGranuleFoam')).read()
+    esc = re.findall(r'Parcel fate: patch[^\n]*walls\n\s*- escape\s*= (\d+)', log)
+    nEscape = int(esc[-1]) if esc else 0
+    nPinned = log.count('hit a boundary face')
+    counts = re.findall(r'Cloud kinematicCloud: (\d+) parcels', log)
+    t, name = time_dirs(case)[-1]
+    return dict(cloud=read_cloud(case, name), t=t, nEscape=nEscape,
+                nPinned=nPinned, nEnd=int(counts[-1]) if counts else -1,
+                runtime=runtime)
+
+
 def line_slope(samples):
     """Least-squares slope of (t, y) samples"""
     n = len(samples)

@@ -22,7 +22,7 @@ import time
 
 import reference as ref
 import demCases
-from demCases import (EBAR, HERE, MASS, R, agglomerate, bad_input, cohesive_rest, head_on,
+from demCases import (EBAR, HERE, MASS, R, agglomerate, bad_input, wall_hit, cohesive_rest, head_on,
                       overdamped, rolling, sep, sliding)
 from demPlots import plots, plotAgglomerate
 
@@ -200,6 +200,31 @@ def verification(a, work, rep, out, engine):
                   s['distanceRef'], 0.02, 'm', s['runtime'], what='(v0^2/(2 mu g))')
         rep.verdict(pre + 'rotation none: no angular momentum', s['Lmax'] == 0,
                     'largest |L| component %g kg m^2/s' % s['Lmax'])
+
+    # 4c. A wall patch without a wall contact law: the patch interaction
+    #     alone acts. The engine meets the wall when it moves a parcel to
+    #     its DEM position; it once left the parcel at the face with its
+    #     velocity into the wall, so that the ones behind it overlapped it
+    #     without a contact force (the 10 sigma0 granules' overlap stops)
+    rb = wall_hit(work, 'rebound')
+    U = rb['cloud']['U'][0]
+    x = rb['cloud']['positions'][0]
+    xRef = 1.0 * (rb['t'] - 3 * R / 1.0)
+    rep.check(pre + 'wall rebound: velocity after (e = 1)', U[0], 1.0, 1e-9,
+              'm/s', rb['runtime'], rel=False,
+              what='(standardWallInteraction rebound reflects -1 m/s)')
+    rep.check(pre + 'wall rebound: distance from the wall', x[0], xRef, 2e-6,
+              'm', rb['runtime'], rel=False,
+              what='(v (t - 3r/v); tolerance two fluid steps of flight: the '
+                   'stock pair path is 1e-6 m ahead as well)')
+    rep.verdict(pre + 'wall rebound: no parcel held at the face',
+                rb['nPinned'] == 0,
+                '%d "hit a boundary face" warnings' % rb['nPinned'])
+    es = wall_hit(work, 'escape')
+    rep.verdict(pre + 'wall escape: the parcel leaves',
+                es['nEnd'] == 0 and es['nEscape'] == 1,
+                '%d parcels at the end, escape count %d (expected 0 and 1)'
+                % (es['nEnd'], es['nEscape']))
 
     # 5. Wet/dry blend: alpha at the particles from the field
     alphas = [0.25] if a.quick else [1.0, 0.5, 0.4, 0.25, 0.1, 0.0]

@@ -16,7 +16,8 @@ defaults = dict(E='1e7', NU='0.3', GAMMA='0', KAPPA='0', MU='0',
                 OMEGAWET='0', OMEGADRY='0', STEPS='50', WALLMODEL='noWall',
                 ALPHA='uniform 0', GRAVITY='0', FORCES='', WRITEINTERVAL='1',
                 COLLISIONMODEL='pairCollision', ROTATION='free',
-                ADAPTIVE='no', DAMPINGSTEPS='1.25')
+                ADAPTIVE='no', DAMPINGSTEPS='1.25', PATCHMODEL='none',
+                WALLINTERACTION='rebound')
 
 
 def make(case, app, endTime, deltaT, parts, *keyValues):

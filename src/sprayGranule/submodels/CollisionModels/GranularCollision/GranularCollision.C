@@ -268,7 +268,11 @@ void Foam::GranularCollision<CloudType>::collide()
     // 4. Every parcel to its DEM position and velocity, its contacts into
     //    its records
     label nStopped = 0;
-    DynamicList<leavingParcel> leaving(writeBack(parcels, deltaT, nStopped));
+    DynamicList<parcelType*> escaped;
+    DynamicList<leavingParcel> leaving
+    (
+        writeBack(parcels, deltaT, nStopped, escaped)
+    );
     writeRecords(parcels);
 
     // 5. The carrier's share along the DEM path (eq. 11)
@@ -280,7 +284,13 @@ void Foam::GranularCollision<CloudType>::collide()
     if (par)
     {
         // After the last use of parcels: some of them leave
-        transferParcels(leaving, nStopped);
+        transferParcels(leaving, nStopped, escaped);
+    }
+    // The patch interaction let them escape at a wall (escape): after
+    // their coupled impulses are deposited
+    for (parcelType* pPtr : escaped)
+    {
+        cloud.deleteParticle(*pPtr);
     }
 
     if (nStopped)

@@ -244,12 +244,25 @@ class GranularCollision
 
             //- Move every parcel to its DEM position (the short track from
             //  its tracked one) with the DEM velocity and rotation; those
-            //  whose move stops on a processor patch are returned
+            //  whose move stops on a processor patch are returned, those
+            //  the patch interaction lets escape at a wall collected
             DynamicList<leavingParcel> writeBack
             (
                 const UList<parcelType*>& parcels,
                 const scalar deltaT,
-                label& nStopped
+                label& nStopped,
+                DynamicList<parcelType*>& escaped
+            );
+
+            //- A parcel whose move to its DEM position stopped on a wall
+            //  face: the cloud's patch interaction (rebound, stick, escape)
+            //  acts on its DEM velocity as on a tracked parcel's. False if
+            //  the model leaves the wall alone (patchInteractionModel none)
+            bool hitWall
+            (
+                parcelType& p,
+                const scalar deltaT,
+                DynamicList<parcelType*>& escaped
             );
 
 
@@ -287,7 +300,8 @@ class GranularCollision
             void transferParcels
             (
                 DynamicList<leavingParcel>& leaving,
-                label& nStopped
+                label& nStopped,
+                DynamicList<parcelType*>& escaped
             );
 
             //- The drag share is handed back after the fluid solve

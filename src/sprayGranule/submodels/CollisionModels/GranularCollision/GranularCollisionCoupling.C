@@ -136,7 +136,8 @@ template<class CloudType>
 void Foam::GranularCollision<CloudType>::transferParcels
 (
     DynamicList<leavingParcel>& leaving,
-    label& nStopped
+    label& nStopped,
+    DynamicList<parcelType*>& escaped
 )
 {
     CloudType& cloud = this->owner();
@@ -257,7 +258,11 @@ void Foam::GranularCollision<CloudType>::transferParcels
                 }
                 else
                 {
-                    if (pPtr->onBoundaryFace() && f > 0)
+                    if
+                    (
+                        pPtr->onBoundaryFace() && f > 0
+                     && !hitWall(*pPtr, cloud.db().time().deltaTValue(), escaped)
+                    )
                     {
                         ++nStopped;
                     }

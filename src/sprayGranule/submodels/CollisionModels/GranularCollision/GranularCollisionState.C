@@ -302,7 +302,8 @@ Foam::GranularCollision<CloudType>::writeBack
 (
     const UList<parcelType*>& parcels,
     const scalar deltaT,
-    label& nStopped
+    label& nStopped,
+    DynamicList<parcelType*>& escaped
 )
 {
     const demParticles& d = dem_.particles();
@@ -316,6 +317,7 @@ Foam::GranularCollision<CloudType>::writeBack
 
         // The short move from the tracked to the DEM position; the step
         // fraction is left alone (fraction 0)
+        bool atWall = false;
         const vector delta(d.x[i] - p.position());
         if (magSqr(delta) > 0)
         {
@@ -336,7 +338,7 @@ Foam::GranularCollision<CloudType>::writeBack
                 }
                 else
                 {
-                    ++nStopped;
+                    atWall = true;
                 }
             }
         }
@@ -358,9 +360,46 @@ Foam::GranularCollision<CloudType>::writeBack
         // accessed flags, the second deletes everything)
         p.collisionRecords().update();
         p.collisionRecords().update();
+
+        // Held at the face with its velocity into the wall, it would sit
+        // there while the DEM moves it on beyond the wall: the partners
+        // that follow it overlap it without a contact force
+        if (atWall && !hitWall(p, deltaT, escaped))
+        {
+            ++nStopped;
+        }
     }
 
     return leaving;
+}
+
+
+template<class CloudType>
+bool Foam::GranularCollision<CloudType>::hitWall
+(
+    parcelType& p,
+    const scalar deltaT,
+    DynamicList<parcelType*>& escaped
+)
+{
+    CloudType& cloud = this->owner();
+    const polyPatch& pp = cloud.pMesh().boundaryMesh()[p.patch()];
+
+    // p.U() is the DEM velocity less CollidingParcel::move's half step of
+    // f/m (writeBack): the model sees the DEM velocity
+    const vector halfStep((0.5*deltaT/p.mass())*p.f());
+    p.U() += halfStep;
+    bool keep = true;
+    const bool handled = cloud.patchInteraction().correct(p, pp, keep);
+    if (!keep)
+    {
+        escaped.append(&p);
+    }
+    else
+    {
+        p.U() -= halfStep;
+    }
+    return handled;
 }
 
 
