@@ -11,6 +11,9 @@ fields(line): the figures one line gives, by key ({} for any other line):
     cpu, clock                  'ExecutionTime = ... ClockTime = ...'
     nCurrent, massCurrent, KElinear, KErot   the cloud's own info()
     added                       'Added <n> new parcels' (the injection)
+    escaped                     the patch interaction's '- escape = <n>, <kg>'
+                                (cumulative; in read() summed over the
+                                system and patch lines of a step)
     demSubSteps, demStep, contacts   the engine's 'granularCollision: <n>
                                 sub-steps of <s> [to <s>] s, <n> contacts'
                                 (demStep a list: the smallest and largest)
@@ -94,6 +97,9 @@ def _fields(line):
         return {"massCurrent": float(line.split("=")[1])}
     if "Current number of parcels" in line:
         return {"nCurrent": int(line.split("=")[1])}
+    m = re.match(r"\s+- escape\s.*= (\d+), ", line)
+    if m:
+        return {"escaped": int(m.group(1))}
     if line.startswith("Stability: max overlap"):
         m = re.search(r"h/r = " + NUM + r", max parcel speed " + NUM, line)
         return {"overlap": float(m.group(1)), "speed": float(m.group(2))} if m else {}
@@ -152,8 +158,8 @@ def read(path, need=("V",)):
                     cur[k] = min(cur.get(k, 1e300), v)
                 elif k == "alphaMax":
                     cur[k] = max(cur.get(k, -1e300), v)
-                elif k in ("added", "demStep"):
-                    cur[k] = cur.get(k, 0 if k == "added" else []) + v
+                elif k in ("added", "escaped", "demStep"):
+                    cur[k] = cur.get(k, [] if k == "demStep" else 0) + v
                 else:
                     cur[k] = v
     close()

@@ -88,7 +88,9 @@ def analyse(case):
         for line in open(ga):
             m = re.search(r"largest cluster of touching particles.*: (\d+) of (\d+)", line)
             if m:
-                out["cluster"] = int(m.group(2)) - int(m.group(1))
+                # and those that escaped through the box's walls
+                out["cluster"] = (int(m.group(2)) - int(m.group(1))
+                                  + rows[-1].get("escaped", 0))
     rt = os.path.join(case, "runtime")
     out["runtime"] = float(open(rt).read().split()[0]) if os.path.isfile(rt) else None
     return out

@@ -90,7 +90,11 @@ def granule(c):
     g["liquidLeft"] = rows[-1]["V"] / sgLog.initial_volume(rows) if rows else float("nan")
     n = [r["nParcels"] for r in rows if "nParcels" in r]
     g["nParticles"] = n[-1] if n else 0
-    g["nLost"] = (max(n) - min(n)) if n else 0
+    # escaped: through the box's walls (patch interaction escape), off the
+    # granule; lost: any other way, which no granule may do
+    g["nEscaped"] = rows[-1].get("escaped", 0) if rows else 0
+    g["nInjected"] = max(n) if n else 0
+    g["nLost"] = (max(n) - min(n) - g["nEscaped"]) if n else 0
     s = latest_summary(c)
     nan = float("nan")
     g["packing"] = s["packingDensity"] if s else nan
@@ -158,7 +162,7 @@ def main():
     # --- per-granule table
     cols = ["name", "size", "omegaO", "ratio", "omegaI", "sigma", "sigmaFactor", "seed",
             "packing", "packingCluster", "nCluster", "packingPeak", "tPeak", "outerRadius", "coreRadius", "shellThickness",
-            "l", "x", "lPeak", "xPeak", "Gamma", "nParticles", "nLost", "liquidLeft", "tEnd", "runtime", "cpu", "exit"]
+            "l", "x", "lPeak", "xPeak", "Gamma", "nParticles", "nEscaped", "nLost", "liquidLeft", "tEnd", "runtime", "cpu", "exit"]
     with open("granules.csv", "w") as f:
         f.write(",".join(cols) + "\n")
         for g in gs:
@@ -301,9 +305,10 @@ def main():
         target("packing_r0_minus_r1_wo150", g0["packing"] - g1["packing"], 0, ">",
                "packing density, ratio 0 - ratio 1 (the dense granule the denser)",
                g0["runtime"] + g1["runtime"], info=small)
-    worst = min(main_gs, key=lambda g: g["nCluster"] / max(g["nParticles"], 1))
-    target("largestClusterFractionMin", worst["nCluster"] / max(worst["nParticles"], 1), 0.95, ">=",
-           "of the particles in the largest cluster when dry (%s)" % worst["name"], rt(main_gs), info=small)
+    worst = min(main_gs, key=lambda g: g["nCluster"] / max(g["nInjected"], 1))
+    target("largestClusterFractionMin", worst["nCluster"] / max(worst["nInjected"], 1), 0.95, ">=",
+           "of the injected particles in the largest cluster when dry (%s, %d escaped through the box)"
+           % (worst["name"], worst["nEscaped"]), rt(main_gs), info=small)
     # omega_o matters less than omega_i: the spread over omega_o at omega_i
     # = 0 (ratio 0: the same wet network) against the spread over omega_i
     # at omega_o = 150
@@ -325,7 +330,7 @@ def main():
                 res.info("maximumArea_%s" % base, g["packing"],
                          "packing %.4g (cluster %d of %d, core/outer %.2f) with cohesionArea maximum, "
                          "%.4g (cluster %d, core/outer %.2f) with current"
-                         % (g["packing"], g["nCluster"], g["nParticles"],
+                         % (g["packing"], g["nCluster"], g["nInjected"],
                             g["coreOverOuter"], m["packing"], m["nCluster"], m["coreOverOuter"]),
                          "a model extension reported beside the paper's law (issue 14, item 4)",
                          "-", g["runtime"])

@@ -182,6 +182,8 @@ def analyse(row, case):
     res["injected"] = p["injected"]
     res["nMin"] = min(p["nCur"], default=0)
     res["nMax"] = max(p["nCur"], default=0)
+    # through the box's walls (patch interaction escape): the only way out
+    res["escaped"] = rows[-1].get("escaped", 0) if rows else 0
     m = p["mass"]
     res["massDrift"] = (max(m) - min(m)) / max(m) if m else float("nan")
     res["KEmax"] = max(p["KE"], default=float("nan"))
@@ -208,10 +210,12 @@ def analyse(row, case):
         why.append("%d log lines with nan/inf" % p["nan"])
     if not (res["alphaMin"] >= -ALPHA_TOL and res["alphaMax"] <= 1 + ALPHA_TOL):
         why.append("alpha in [%g, %g] beyond 1e-6" % (res["alphaMin"], res["alphaMax"]))
-    if not (res["nMin"] == res["nMax"] == res["injected"] and res["injected"] == b["N"]):
-        why.append("parcels %d..%d of %d injected (%d packed)" % (res["nMin"], res["nMax"], res["injected"], b["N"]))
-    if not res["massDrift"] == 0:
-        why.append("mass drift %g" % res["massDrift"])
+    if not (res["nMin"] + res["escaped"] == res["nMax"] == res["injected"] and res["injected"] == b["N"]):
+        why.append("parcels %d..%d of %d injected (%d packed, %d escaped)"
+                   % (res["nMin"], res["nMax"], res["injected"], b["N"], res["escaped"]))
+    # equal particles: the mass leaves with the escaped ones only
+    if not abs(res["massDrift"] - res["escaped"] / max(res["nMax"], 1)) < 1e-12:
+        why.append("mass drift %g (%d escaped)" % (res["massDrift"], res["escaped"]))
     if not res["balanceMax"] < BALANCE_TOL:
         why.append("liquid bookkeeping %g > 1e-6" % res["balanceMax"])
     if not res["KEmax"] < res["KEbound"]:
@@ -223,7 +227,7 @@ def analyse(row, case):
 
 
 COLS = ["verdict", "collision", "N", "phi0", "steps", "endTime", "liquidLeft", "dtMin", "dtMedian", "dtMax",
-        "demStepMin", "demStepMax", "injected", "nMin", "nMax", "massDrift", "alphaMin", "alphaMax",
+        "demStepMin", "demStepMax", "injected", "nMin", "nMax", "escaped", "massDrift", "alphaMin", "alphaMax",
         "balanceMax", "KEmax", "KEend", "KEbound", "KEratio", "W_cap", "W_int", "N_c", "W_coh",
         "speedMax", "v_release", "overlapMax", "nanLines", "why"]
 
@@ -265,11 +269,11 @@ def main():
             text = r["why"]
         else:
             text = ("%s; KE %.3g of the bound %.3g J; dt %.3g..%.3g s, DEM step %.3g..%.3g s; "
-                    "%d parcels kept; alpha [%.2g, 1%+.2g]; bookkeeping %.2g (tolerances: alpha 1e-6, balance 1e-6, "
-                    "KE < bound, count and mass exact)%s" % (
+                    "%d parcels kept, %d escaped through the box; alpha [%.2g, 1%+.2g]; bookkeeping %.2g (tolerances: alpha 1e-6, "
+                    "balance 1e-6, KE < bound, count and mass exact)%s" % (
                         "finished" if r["verdict"] == "PASS" else "stopped with a message",
                         r["KEratio"], r["KEbound"], r["dtMin"], r["dtMax"], r["demStepMin"], r["demStepMax"],
-                        r["nMin"], r["alphaMin"], r["alphaMax"] - 1, r["balanceMax"],
+                        r["nMin"], r["escaped"], r["alphaMin"], r["alphaMax"] - 1, r["balanceMax"],
                         ("; " + r["why"][:160]) if r["verdict"] == "STOPPED" else ""))
         res.verdict("stable_" + r["case"], ok, text, value=int(ok), target="1",
                     runtime=float(r.get("runtime_s", 0)), **extra)

@@ -290,16 +290,18 @@ def floor_sphere(work, name, v0, mu, kappa, steps, endTime, **coeffs):
     return history(case), runtime
 
 
-def wall_hit(work, interaction, v=1.0, deltaT=1e-6, endTime=8e-5):
-    """A sphere launched at v along -x from 3 r off the x = 0 wall patch,
+def wall_hit(work, interaction, v=1.0, deltaT=1e-6, endTime=8e-5, x0=3 * R,
+             np_=1):
+    """A sphere launched at v along -x from x0 (3 r) off the x = 0 wall patch,
     with standardWallInteraction's type interaction (rebound or escape)
     and no wall contact law (walls none, noWall): the patch interaction
     alone turns or removes it. Returns the last written cloud with a parcel,
     its time, the log's escape count and last parcel count, the number
-    of "hit a boundary face" warnings and the run time."""
-    case = os.path.join(work, 'wallHit_' + interaction)
+    of "hit a boundary face" warnings and the run time. np_ = 2: the
+    processor boundary at x = 100 um lies on the way for x0 > 100 um."""
+    case = os.path.join(work, 'wallHit_%s_np%d' % (interaction, np_))
     runtime = run_case(
-        case, [((3 * R, Y0, Z0), (-v, 0, 0), D)], endTime, deltaT,
+        case, [((x0, Y0, Z0), (-v, 0, 0), D)], endTime, deltaT, np_=np_,
         PATCHMODEL='standardWallInteraction', WALLINTERACTION=interaction,
         WRITEINTERVAL=10)
     log = open(os.path.join(case, 'log.sprayGranuleFoam')).read()
@@ -307,8 +309,10 @@ def wall_hit(work, interaction, v=1.0, deltaT=1e-6, endTime=8e-5):
     nEscape = int(esc[-1]) if esc else 0
     nPinned = log.count('hit a boundary face')
     counts = re.findall(r'Cloud kinematicCloud: (\d+) parcels', log)
-    t, name = time_dirs(case)[-1]
-    return dict(cloud=read_cloud(case, name), t=t, nEscape=nEscape,
+    roots = ([case] if np_ == 1 else
+             [os.path.join(case, 'processor%d' % p) for p in range(np_)])
+    t, name, root = max((td + (r,) for r in roots for td in time_dirs(r)))
+    return dict(cloud=read_cloud(root, name), t=t, nEscape=nEscape,
                 nPinned=nPinned, nEnd=int(counts[-1]) if counts else -1,
                 runtime=runtime)
 

@@ -22,7 +22,7 @@ import time
 
 import reference as ref
 import demCases
-from demCases import (EBAR, HERE, MASS, R, agglomerate, bad_input, wall_hit, cohesive_rest, head_on,
+from demCases import (BOX, EBAR, HERE, MASS, R, agglomerate, bad_input, wall_hit, cohesive_rest, head_on,
                       overdamped, rolling, sep, sliding)
 from demPlots import plots, plotAgglomerate
 
@@ -220,6 +220,20 @@ def verification(a, work, rep, out, engine):
     rep.verdict(pre + 'wall rebound: no parcel held at the face',
                 rb['nPinned'] == 0,
                 '%d "hit a boundary face" warnings' % rb['nPinned'])
+    if engine:
+        # 2 ranks: it crosses the processor boundary on its way in and out
+        x0 = 0.5 * BOX[0] + 3 * R
+        ser = wall_hit(work, 'rebound', x0=x0, endTime=1.8e-4)
+        par = wall_hit(work, 'rebound', x0=x0, endTime=1.8e-4, np_=2)
+        dx = sep(ser['cloud']['positions'][0], par['cloud']['positions'][0])
+        du = sep(ser['cloud']['U'][0], par['cloud']['U'][0])
+        rep.verdict(pre + 'wall rebound: 2 ranks as serial',
+                    dx < 1e-12 and du < 1e-12 and par['nPinned'] == 0
+                    and ser['cloud']['U'][0][0] > 0,
+                    'position difference %.3g m, velocity difference %.3g '
+                    'm/s (tolerance 1e-12), x %.6g m, U %.6g m/s serial, '
+                    '%d warnings' % (dx, du, ser['cloud']['positions'][0][0],
+                                     ser['cloud']['U'][0][0], par['nPinned']))
     es = wall_hit(work, 'escape')
     rep.verdict(pre + 'wall escape: the parcel leaves',
                 es['nEnd'] == 0 and es['nEscape'] == 1,
