@@ -11,7 +11,7 @@ fields(line): the figures one line gives, by key ({} for any other line):
     cpu, clock                  'ExecutionTime = ... ClockTime = ...'
     nCurrent, massCurrent, KElinear, KErot   the cloud's own info()
     added                       'Added <n> new parcels' (the injection)
-    escaped                     the patch interaction's '- escape = <n>, <kg>'
+    escaped, escapedMass        the patch interaction's '- escape = <n>, <kg>'
                                 (cumulative; in read() summed over the
                                 system and patch lines of a step)
     demSubSteps, demStep, contacts   the engine's 'granularCollision: <n>
@@ -97,9 +97,9 @@ def _fields(line):
         return {"massCurrent": float(line.split("=")[1])}
     if "Current number of parcels" in line:
         return {"nCurrent": int(line.split("=")[1])}
-    m = re.match(r"\s+- escape\s.*= (\d+), ", line)
+    m = re.match(r"\s+- escape\s.*= (\d+), " + NUM, line)
     if m:
-        return {"escaped": int(m.group(1))}
+        return {"escaped": int(m.group(1)), "escapedMass": float(m.group(2))}
     if line.startswith("Stability: max overlap"):
         m = re.search(r"h/r = " + NUM + r", max parcel speed " + NUM, line)
         return {"overlap": float(m.group(1)), "speed": float(m.group(2))} if m else {}
@@ -158,7 +158,7 @@ def read(path, need=("V",)):
                     cur[k] = min(cur.get(k, 1e300), v)
                 elif k == "alphaMax":
                     cur[k] = max(cur.get(k, -1e300), v)
-                elif k in ("added", "escaped", "demStep"):
+                elif k in ("added", "escaped", "escapedMass", "demStep"):
                     cur[k] = cur.get(k, [] if k == "demStep" else 0) + v
                 else:
                     cur[k] = v

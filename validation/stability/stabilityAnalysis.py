@@ -184,6 +184,7 @@ def analyse(row, case):
     res["nMax"] = max(p["nCur"], default=0)
     # through the box's walls (patch interaction escape): the only way out
     res["escaped"] = rows[-1].get("escaped", 0) if rows else 0
+    escapedMass = rows[-1].get("escapedMass", 0.0) if rows else 0.0
     m = p["mass"]
     res["massDrift"] = (max(m) - min(m)) / max(m) if m else float("nan")
     res["KEmax"] = max(p["KE"], default=float("nan"))
@@ -213,9 +214,9 @@ def analyse(row, case):
     if not (res["nMin"] + res["escaped"] == res["nMax"] == res["injected"] and res["injected"] == b["N"]):
         why.append("parcels %d..%d of %d injected (%d packed, %d escaped)"
                    % (res["nMin"], res["nMax"], res["injected"], b["N"], res["escaped"]))
-    # equal particles: the mass leaves with the escaped ones only
-    if not abs(res["massDrift"] - res["escaped"] / max(res["nMax"], 1)) < 1e-12:
-        why.append("mass drift %g (%d escaped)" % (res["massDrift"], res["escaped"]))
+    # the mass leaves with the escaped parcels only (the log's mass has ~15 digits)
+    if not (m and abs(max(m) - min(m) - escapedMass) <= 1e-9 * max(m)):
+        why.append("mass drift %g (%d escaped, %g kg)" % (res["massDrift"], res["escaped"], escapedMass))
     if not res["balanceMax"] < BALANCE_TOL:
         why.append("liquid bookkeeping %g > 1e-6" % res["balanceMax"])
     if not res["KEmax"] < res["KEbound"]:
