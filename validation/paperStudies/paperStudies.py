@@ -345,12 +345,16 @@ def main():
             res.info("gammaFit_a", a, "%.4g per e-fold of Gamma (%d granules with omega_i > 0)" % (a, len(pos)),
                      why, "per e-fold", rt(pos))
             res.info("gammaFit_R2", r2, "%.4g" % r2, why, "-", rt(pos))
-        cored = [g for g in main_gs if g["coreOverOuter"] >= CORE_MIN]
-        dense = [g for g in main_gs if g["coreOverOuter"] < CORE_MIN and g["Gamma"] > 0]
+        # a core needs a shell: only granules that stayed whole (a broken
+        # heap's profile can read as a core)
+        whole = [g for g in main_gs if g["nCluster"] >= 0.95 * max(g["nInjected"], 1)]
+        cored = [g for g in whole if g["coreOverOuter"] >= CORE_MIN]
+        dense = [g for g in whole if g["coreOverOuter"] < CORE_MIN and g["Gamma"] > 0]
         if cored:
             lo = min(cored, key=lambda g: g["Gamma"])
-            res.info("porousCoreGammaMin", lo["Gamma"], "%.3g: the weakest wet bond with a porous core (%s; %d of %d "
-                     "granules have one)" % (lo["Gamma"], lo["name"], len(cored), len(main_gs)), why, "-",
+            res.info("porousCoreGammaMin", lo["Gamma"], "%.3g: the weakest wet bond with a porous core (%s; %d of the "
+                     "%d whole granules have one, %d granules not whole)"
+                     % (lo["Gamma"], lo["name"], len(cored), len(whole), len(main_gs) - len(whole)), why, "-",
                      rt(cored))
         if dense:
             hi = max(dense, key=lambda g: g["Gamma"])
