@@ -297,7 +297,8 @@ def wall_hit(work, interaction, v=1.0, deltaT=1e-6, endTime=8e-5, x0=3 * R,
     and no wall contact law (walls none, noWall): the patch interaction
     alone turns or removes it. Returns the last written cloud with a parcel,
     its time, the log's escape count and last parcel count, the number
-    of "hit a boundary face" warnings and the run time. np_ = 2: the
+    of "hit a boundary face" warnings, whether the engine warned that its
+    rebound acts at the step's end, and the run time. np_ = 2: the
     processor boundary at x = 100 um lies on the way for x0 > 100 um."""
     case = os.path.join(work, 'wallHit_%s_np%d' % (interaction, np_))
     runtime = run_case(
@@ -308,12 +309,14 @@ def wall_hit(work, interaction, v=1.0, deltaT=1e-6, endTime=8e-5, x0=3 * R,
     esc = re.findall(r'Parcel fate: patch[^\n]*walls\n\s*- escape\s*= (\d+)', log)
     nEscape = int(esc[-1]) if esc else 0
     nPinned = log.count('hit a boundary face')
+    warned = 'engine reflects a parcel at the end of the fluid' in log
     counts = re.findall(r'Cloud kinematicCloud: (\d+) parcels', log)
     roots = ([case] if np_ == 1 else
              [os.path.join(case, 'processor%d' % p) for p in range(np_)])
     t, name, root = max((td + (r,) for r in roots for td in time_dirs(r)))
     return dict(cloud=read_cloud(root, name), t=t, nEscape=nEscape,
-                nPinned=nPinned, nEnd=int(counts[-1]) if counts else -1,
+                nPinned=nPinned, warned=warned,
+                nEnd=int(counts[-1]) if counts else -1,
                 runtime=runtime)
 
 

@@ -235,6 +235,14 @@ def verification(a, work, rep, out, engine):
                     '%d warnings' % (dx, du, ser['cloud']['positions'][0][0],
                                      ser['cloud']['U'][0][0], par['nPinned']))
     es = wall_hit(work, 'escape')
+    # The engine's rebound without wall planes is a step's end rebound: it
+    # says so at the start (the stock path tracks the rebound itself)
+    rep.verdict(pre + 'wall rebound, no wall law: %s' % (
+                    'the engine warns that it reflects at the step end'
+                    if engine else 'no warning on the stock path'),
+                rb['warned'] == engine and not es['warned'],
+                'warning in the rebound case: %s, in the escape case: %s'
+                % (rb['warned'], es['warned']))
     rep.verdict(pre + 'wall escape: the parcel leaves',
                 es['nEnd'] == 0 and es['nEscape'] == 1,
                 '%d parcels at the end, escape count %d (expected 0 and 1)'

@@ -10,6 +10,7 @@
 #include "cloudExtremes.H"
 #include "checkedRead.H"
 #include "cloudCouplingCoeffs.H"
+#include "wallPolyPatch.H"
 #include <chrono>
 #include <ctime>
 
@@ -157,6 +158,31 @@ Foam::GranularCollision<CloudType>::GranularCollision
             << this->coeffDict().name() << " needs the capillary force"
             << " (particleForces { capillary { ... } }), whose depth gives"
             << " each particle's immersion" << exit(FatalIOError);
+    }
+
+    // The engine applies a rebound where it moves a parcel to its DEM
+    // position, at the fluid step's end (hitWall)
+    const auto& walls = owner.patchInteraction();
+    bool wallPatches = false;
+    for (const polyPatch& pp : owner.mesh().boundaryMesh())
+    {
+        wallPatches = wallPatches || isA<wallPolyPatch>(pp);
+    }
+    if
+    (
+        !dem_.walls().size() && wallPatches
+     && walls.type() == "standardWallInteraction"
+     && walls.coeffDict().template getOrDefault<word>("type", "") == "rebound"
+    )
+    {
+        WarningInFunction
+            << "patchInteractionModel standardWallInteraction rebound with"
+            << " walls none in " << this->coeffDict().name() << ": the"
+            << " engine reflects a parcel at the end of the fluid step, so"
+            << " one that crosses a wall within a step is no contact for"
+            << " the parcels behind it until then. Use walls planes for"
+            << " walls the particles press on, or type escape for a boundary"
+            << " they only leave by" << endl;
     }
 
     Info<< typeName << ": cohesion (eq. 9) on "
