@@ -33,6 +33,7 @@ SIGMA0 = 7.07e-3
 # Targets (README, "Targets"): the paper's qualitative findings
 R2_MIN = 0.7
 CORE_MIN = 0.3   # a porous core: its radius at least this share of the outer one
+WHOLE_MIN = 0.95  # a whole granule: this share of the injected particles in its largest cluster
 WO2 = 150e3      # omega_o of section 3.2
 
 
@@ -306,7 +307,7 @@ def main():
                "packing density, ratio 0 - ratio 1 (the dense granule the denser)",
                g0["runtime"] + g1["runtime"], info=small)
     worst = min(main_gs, key=lambda g: g["nCluster"] / max(g["nInjected"], 1))
-    target("largestClusterFractionMin", worst["nCluster"] / max(worst["nInjected"], 1), 0.95, ">=",
+    target("largestClusterFractionMin", worst["nCluster"] / max(worst["nInjected"], 1), WHOLE_MIN, ">=",
            "of the injected particles in the largest cluster when dry (%s, %d escaped through the box)"
            % (worst["name"], worst["nEscaped"]), rt(main_gs), info=small)
     # omega_o matters less than omega_i: the spread over omega_o at omega_i
@@ -347,7 +348,7 @@ def main():
             res.info("gammaFit_R2", r2, "%.4g" % r2, why, "-", rt(pos))
         # a core needs a shell: only granules that stayed whole (a broken
         # heap's profile can read as a core)
-        whole = [g for g in main_gs if g["nCluster"] >= 0.95 * max(g["nInjected"], 1)]
+        whole = [g for g in main_gs if g["nCluster"] >= WHOLE_MIN * max(g["nInjected"], 1)]
         cored = [g for g in whole if g["coreOverOuter"] >= CORE_MIN]
         dense = [g for g in whole if g["coreOverOuter"] < CORE_MIN and g["Gamma"] > 0]
         if cored:

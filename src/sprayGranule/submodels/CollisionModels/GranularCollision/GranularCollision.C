@@ -162,17 +162,13 @@ Foam::GranularCollision<CloudType>::GranularCollision
 
     // The engine applies a rebound where it moves a parcel to its DEM
     // position, at the fluid step's end (hitWall)
-    const auto& walls = owner.patchInteraction();
-    bool wallPatches = false;
-    for (const polyPatch& pp : owner.mesh().boundaryMesh())
-    {
-        wallPatches = wallPatches || isA<wallPolyPatch>(pp);
-    }
+    const auto& patchModel = owner.patchInteraction();
     if
     (
-        !dem_.walls().size() && wallPatches
-     && walls.type() == "standardWallInteraction"
-     && walls.coeffDict().template getOrDefault<word>("type", "") == "rebound"
+        !dem_.walls().size()
+     && owner.mesh().boundaryMesh().template findPatchIDs<wallPolyPatch>().size()
+     && patchModel.type() == "standardWallInteraction"
+     && patchModel.coeffDict().template getOrDefault<word>("type", "") == "rebound"
     )
     {
         WarningInFunction
