@@ -133,7 +133,7 @@ std::size_t Foam::demIntegrator::memoryBytes() const
       + halo_.memoryBytes() + walls_.memoryBytes() + surface_.memoryBytes()
       + demMemory::bytes(kickF_) + demMemory::bytes(kickV_)
       + demMemory::bytes(kickT_) + demMemory::bytes(kickA_)
-      + demMemory::bytes(kickB_) + demMemory::bytes(momenta_)
+      + demMemory::bytes(kickB_) + demMemory::bytes(inLiquid_)
       + demMemory::bytes(dampingTensor_);
 }
 
@@ -193,17 +193,19 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
         dampingRateMax_ = dampingRate(2*hContact);
     }
 
-    // The rigid motion to hold (rigidMotion held)
-    const auto rigidMotion = [&]()
+    // The momenta to hold (rigidMotion held), corrected on the particles
+    // the fluid forces act on
+    momentumHold held;
+    if (holdRigidMotion_)
     {
-        momenta_.setSize(n);
+        inLiquid_.setSize(n);
         for (label i = 0; i < n; ++i)
         {
-            momenta_[i] = p.v[i]/p.invM[i];
+            inLiquid_[i] =
+                p.alpha[i] > 0 || p.spInvM[i] > 0 || magSqr(p.Ffluid[i]) > 0;
         }
-        return rigidShare(p.x, p.invM, momenta_, n);
-    };
-    const rigidShare rigid0(holdRigidMotion_ ? rigidMotion() : rigidShare());
+        held = momentumHold(p.x, p.v, p.invM, n);
+    }
 
     label nContacts = 0;
     label nSub = 0;
@@ -345,11 +347,10 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
         }
         if (holdRigidMotion_)
         {
-            const rigidShare rigid(rigidMotion());
+            momentumHold::restore(held, p.x, p.v, p.invM, inLiquid_, n);
             v2Max = 0;
             for (label i = 0; i < n; ++i)
             {
-                p.v[i] -= rigid.at(p.x[i]) - rigid0.at(p.x[i]);
                 v2Max = max(v2Max, magSqr(p.v[i]));
             }
         }

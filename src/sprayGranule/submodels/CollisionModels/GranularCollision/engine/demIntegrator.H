@@ -54,17 +54,22 @@ Description
     before (the parcels' f and torque), as the stock leapfrog does.
 
     rigidMotion held (keyword of the engine's coefficients; default free):
-    after every sub-step the particles' rigid motion (centre-of-mass
-    velocity and rigid angular velocity, rigidShare.H) is set back to what
-    it was at the start of the fluid step, so that the fluid forces only
-    move the particles against each other. Why: a drop is force-free, and
-    with the particles' reactions held by its frame (coupling { deposition
+    after every sub-step the particles' total momentum and the angular
+    momentum of their motion are set back to what they were at the start
+    of the fluid step by a rigid velocity correction of the particles in
+    the liquid (those with a liquid fraction or a fluid force at the start
+    of the fluid step; momentumHold.H), so that the fluid forces only move
+    the particles against each other. Why: a drop is force-free, and with
+    the particles' reactions held by its frame (coupling { deposition
     none; }) the liquid stands still; the particles' total momentum and
     angular momentum must then stay what they were. Without the hold the
     forces of a VoF surface a few cells across (which do not sum to zero)
     and the drag of the wet particles against the resting liquid (which
     takes momentum from the wet particles' internal motion only) drift
-    and spin the granule as a whole (validation/couplingArtefacts). Needs
+    and spin the granule as a whole (validation/couplingArtefacts). The
+    correction acts where those forces act: spread over every particle,
+    it accelerated a particle that had left the drop by the resultant of
+    the VoF forces per unit mass (~6000 m/s^2 at 10 sigma0). Needs
     deposition none, walls none and no liquid body (liquidFrameDrag frame
     body): each would take momentum the hold gives back.
 
@@ -91,7 +96,7 @@ SourceFiles
 #define demIntegrator_H
 
 #include "demParticles.H"
-#include "rigidShare.H"
+#include "momentumHold.H"
 #include "verletList.H"
 #include "particleHalo.H"
 #include "wallPlanes.H"
@@ -167,8 +172,8 @@ private:
         //  cannot be undone by rolling)
         bool rotation_;
 
-        //- Work list of the particles' momenta for the hold
-        DynamicList<vector> momenta_;
+        //- The own particles the fluid forces act on (the hold's set)
+        DynamicList<bool> inLiquid_;
 
         //- Largest relative normal speed of the list's approaching or
         //  touching pairs at the last evaluation [m/s]
