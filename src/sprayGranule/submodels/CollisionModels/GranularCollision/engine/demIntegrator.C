@@ -204,7 +204,7 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
             inLiquid_[i] =
                 p.alpha[i] > 0 || p.spInvM[i] > 0 || magSqr(p.Ffluid[i]) > 0;
         }
-        held = momentumHold(p.x, p.v, p.invM, n);
+        held = momentumHold(p.x, p.v, p.invM, inLiquid_, n);
     }
 
     label nContacts = 0;
@@ -347,7 +347,7 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
         }
         if (holdRigidMotion_)
         {
-            momentumHold::restore(held, p.x, p.v, p.invM, inLiquid_, n);
+            held.restore(p.x, p.v, p.invM, inLiquid_, n);
             v2Max = 0;
             for (label i = 0; i < n; ++i)
             {

@@ -8,11 +8,11 @@ Class
 
 Description
     The particles' total momentum P = sum m_i v_i and the angular momentum
-    of their motion about the origin L = sum x_i ^ m_i v_i, and the rigid
-    velocity
-    correction that sets them back to a held value. The correction acts on
-    the particles in the liquid only (the set the fluid forces act on,
-    `inLiquid`): with M, c and J = sum m_i (|r_i|^2 I - r_i r_i),
+    of their motion about the origin L = sum x_i ^ m_i v_i, held at their
+    values of the start of a fluid step, and the rigid velocity correction
+    that sets them back. The correction acts on the particles in the liquid
+    only (the set the fluid forces act on, `inLiquid`, fixed for the fluid
+    step): with M (of the start), c and J = sum m_i (|r_i|^2 I - r_i r_i),
     r_i = x_i - c, of that set,
         a = dP/M,   alpha = J^-1 (dL - c ^ dP),
         v_i -= a + alpha ^ r_i     (i in the liquid),
@@ -48,95 +48,135 @@ SourceFiles
 namespace Foam
 {
 
-struct momentumHold
+class momentumHold
 {
-    //- Total momentum [kg m/s] and the angular momentum of the motion
-    //  about the origin [kg m^2/s]
-    vector P = Zero;
-    vector L = Zero;
+    // Private Data
 
-    //- Nothing held
-    momentumHold()
-    {}
+        //- Held total momentum [kg m/s] and angular momentum of the
+        //  motion about the origin [kg m^2/s]
+        vector P_ = Zero;
+        vector L_ = Zero;
 
-    //- Of the first n particles (a collective call in parallel)
-    momentumHold
-    (
-        const UList<vector>& x,
-        const UList<vector>& v,
-        const UList<scalar>& invM,
-        const label n
-    )
-    {
-        for (label i = 0; i < n; ++i)
+        //- Mass of the particles in the liquid [kg]
+        scalar mLiquid_ = 0;
+
+
+    // Private Member Functions
+
+        //- P and L of the first n particles (a collective call)
+        static void totals
+        (
+            const UList<vector>& x,
+            const UList<vector>& v,
+            const UList<scalar>& invM,
+            const label n,
+            vector& P,
+            vector& L
+        )
         {
-            const vector q(v[i]/invM[i]);
-            P += q;
-            L += (x[i] ^ q);
-        }
-        reduce(P, sumOp<vector>());
-        reduce(L, sumOp<vector>());
-    }
-
-    //- Set P and L of the first n particles back to those of held by the
-    //  rigid correction of the particles with inLiquid[i] (collective)
-    static void restore
-    (
-        const momentumHold& held,
-        const UList<vector>& x,
-        UList<vector>& v,
-        const UList<scalar>& invM,
-        const UList<bool>& inLiquid,
-        const label n
-    )
-    {
-        const momentumHold now(x, v, invM, n);
-        const vector dP(now.P - held.P);
-        const vector dL(now.L - held.L);
-
-        scalar M = 0;
-        vector mx(Zero);
-        for (label i = 0; i < n; ++i)
-        {
-            if (inLiquid[i])
+            P = Zero;
+            L = Zero;
+            for (label i = 0; i < n; ++i)
             {
-                M += 1/invM[i];
-                mx += x[i]/invM[i];
+                const vector q(v[i]/invM[i]);
+                P += q;
+                L += (x[i] ^ q);
+            }
+            reduce(P, sumOp<vector>());
+            reduce(L, sumOp<vector>());
+        }
+
+
+public:
+
+    // Constructors
+
+        //- Nothing held
+        momentumHold()
+        {}
+
+        //- Hold P and L of the first n particles, corrected on those with
+        //  inLiquid[i] (a collective call in parallel)
+        momentumHold
+        (
+            const UList<vector>& x,
+            const UList<vector>& v,
+            const UList<scalar>& invM,
+            const UList<bool>& inLiquid,
+            const label n
+        )
+        {
+            totals(x, v, invM, n, P_, L_);
+            for (label i = 0; i < n; ++i)
+            {
+                if (inLiquid[i])
+                {
+                    mLiquid_ += 1/invM[i];
+                }
+            }
+            reduce(mLiquid_, sumOp<scalar>());
+        }
+
+
+    // Member Functions
+
+        //- Set P and L of the first n particles back to the held ones by
+        //  the rigid correction of the particles with inLiquid[i], the set
+        //  given at construction (collective)
+        void restore
+        (
+            const UList<vector>& x,
+            UList<vector>& v,
+            const UList<scalar>& invM,
+            const UList<bool>& inLiquid,
+            const label n
+        ) const
+        {
+            if (mLiquid_ <= 0)
+            {
+                return;
+            }
+            vector P, L;
+            totals(x, v, invM, n, P, L);
+            const vector dP(P - P_);
+            const vector dL(L - L_);
+
+            vector mx(Zero);
+            for (label i = 0; i < n; ++i)
+            {
+                if (inLiquid[i])
+                {
+                    mx += x[i]/invM[i];
+                }
+            }
+            reduce(mx, sumOp<vector>());
+            const point c(mx/mLiquid_);
+
+            symmTensor J(Zero);
+            for (label i = 0; i < n; ++i)
+            {
+                if (inLiquid[i])
+                {
+                    const vector r(x[i] - c);
+                    J += (magSqr(r)*symmTensor::I - sqr(r))/invM[i];
+                }
+            }
+            reduce(J, sumOp<symmTensor>());
+
+            const vector a(dP/mLiquid_);
+            vector alpha(Zero);
+            if (mag(det(J)) > SMALL*pow3(tr(J)))
+            {
+                alpha = inv(J) & (dL - (c ^ dP));
+            }
+            for (label i = 0; i < n; ++i)
+            {
+                if (inLiquid[i])
+                {
+                    v[i] -= a + (alpha ^ (x[i] - c));
+                }
             }
         }
-        reduce(M, sumOp<scalar>());
-        reduce(mx, sumOp<vector>());
-        if (M <= 0)
-        {
-            return;
-        }
-        const point c(mx/M);
-
-        symmTensor J(Zero);
-        for (label i = 0; i < n; ++i)
-        {
-            if (inLiquid[i])
-            {
-                const vector r(x[i] - c);
-                J += (magSqr(r)*symmTensor::I - sqr(r))/invM[i];
-            }
-        }
-        reduce(J, sumOp<symmTensor>());
-
-        const vector a(dP/M);
-        vector alpha(Zero);
-        if (mag(det(J)) > SMALL*pow3(tr(J)))
-        {
-            alpha = inv(J) & (dL - (c ^ dP));
-        }
-        for (label i = 0; i < n; ++i)
-        {
-            if (inLiquid[i])
-            {
-                v[i] -= a + (alpha ^ (x[i] - c));
-            }
-        }
-    }
 };
 
 } // End namespace Foam
