@@ -83,9 +83,13 @@ def analyse(case):
     out["Us0"] = K/(2*(3*V0/(4*math.pi))**(1/3)) if K == K else float("nan")
     out["tDry"] = rows[-1]["t"]
     out["cluster"] = float("nan")
+    out["packing"] = float("nan")
     ga = os.path.join(case, "log.granuleAnalysis")
     if os.path.isfile(ga):
         for line in open(ga):
+            m = re.search(r": N \d+, packing density ([0-9.eE+-]+)", line)
+            if m and out["packing"] != out["packing"]:
+                out["packing"] = float(m.group(1))
             m = re.search(r"largest cluster of touching particles.*: (\d+) of (\d+)", line)
             if m:
                 # and those that escaped through the box's walls
@@ -114,7 +118,9 @@ def main():
             for k, u in (("drift", "m/s"), ("spin", "rad/s"), ("p99OverUs", "-"),
                          ("cluster", "particles"), ("stopped", "-")):
                 res.info(n + "_" + ("particlesOffCluster" if k == "cluster" else k), o[k],
-                         "%.4g %s" % (o[k], u), "another coupling, for comparison", unit=u, runtime=rt)
+                         "%.4g %s" % (o[k], u), "another coupling or fluid step, for comparison", unit=u, runtime=rt)
+            res.info(n + "_packing", o["packing"], "%.4g" % o["packing"],
+                     "dry packing density of the hull of all particles", unit="-", runtime=rt)
             continue
         res.check(n + "_drift", o["drift"], "<=", TARGETS["drift"], unit="m/s", runtime=rt,
                   what="largest centre-of-mass speed of the particles")
