@@ -218,12 +218,15 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
         scalar h = 0;
         if (adaptive)
         {
-            // The same step on every processor
+            // The same step on every processor (one reduction: the
+            // component-wise max)
             if (parallel)
             {
-                reduce(vnMax_, maxOp<scalar>());
-                reduce(vParticleMax_, maxOp<scalar>());
-                reduce(dampingRateMax_, maxOp<scalar>());
+                vector maxima(vnMax_, vParticleMax_, dampingRateMax_);
+                reduce(maxima, maxOp<vector>());
+                vnMax_ = maxima.x();
+                vParticleMax_ = maxima.y();
+                dampingRateMax_ = maxima.z();
             }
             h = adaptiveStep(deltaT, b, hContact);
             if (tSub + h >= deltaT*(1 - SMALL))

@@ -40,6 +40,7 @@ SourceFiles
 #include "UList.H"
 #include "point.H"
 #include "symmTensor.H"
+#include "tensor.H"
 #include "Pstream.H"
 #include "PstreamReduceOps.H"
 
@@ -64,7 +65,8 @@ class momentumHold
     // Private Member Functions
 
         //- P and L of the first n particles (a collective call)
-        static void totals
+        //- This processor's P and L
+        static void localTotals
         (
             const UList<vector>& x,
             const UList<vector>& v,
@@ -82,8 +84,6 @@ class momentumHold
                 P += q;
                 L += (x[i] ^ q);
             }
-            reduce(P, sumOp<vector>());
-            reduce(L, sumOp<vector>());
         }
 
 
@@ -106,7 +106,9 @@ public:
             const label n
         )
         {
-            totals(x, v, invM, n, P_, L_);
+            localTotals(x, v, invM, n, P_, L_);
+            reduce(P_, sumOp<vector>());
+            reduce(L_, sumOp<vector>());
             for (label i = 0; i < n; ++i)
             {
                 if (inLiquid[i])
@@ -136,11 +138,11 @@ public:
             {
                 return;
             }
+            // P, L and the liquid set's first moment summed in one
+            // reduction (each component's sum is the one a reduction of
+            // its own gives), J about the centre in a second
             vector P, L;
-            totals(x, v, invM, n, P, L);
-            const vector dP(P - P_);
-            const vector dL(L - L_);
-
+            localTotals(x, v, invM, n, P, L);
             vector mx(Zero);
             for (label i = 0; i < n; ++i)
             {
@@ -149,8 +151,11 @@ public:
                     mx += x[i]/invM[i];
                 }
             }
-            reduce(mx, sumOp<vector>());
-            const point c(mx/mLiquid_);
+            tensor sums(P, L, mx);
+            reduce(sums, sumOp<tensor>());
+            const vector dP(sums.x() - P_);
+            const vector dL(sums.y() - L_);
+            const point c(sums.z()/mLiquid_);
 
             symmTensor J(Zero);
             for (label i = 0; i < n; ++i)
