@@ -7,6 +7,7 @@
 
 #include "rigidLiquidCorrection.H"
 #include "workField.H"
+#include "faceReconstruction.H"
 #include "fvc.H"
 #include "surfaceInterpolate.H"
 #include "processorCyclicFvPatch.H"
@@ -91,7 +92,7 @@ tmp<surfaceScalarField> rigidForce
 // over all its faces, and F_f = w_f (S^_f . a + (r_f ^ S^_f) . b), r_f =
 // x_f - X, so sum_f S_f F_f = P_c . a + Q_c . b with
 // P_c = sum_f w_f S_f S^_f, Q_c = sum_f w_f S_f (r_f ^ S^_f). One pass
-// instead of six reconstructs.
+// instead of six reconstructs; V_c T_c^-1 is faceReconstruction's.
 scalarSquareMatrix rigidMoments
 (
     const surfaceScalarField& rhoAlphaf,
@@ -106,19 +107,16 @@ scalarSquareMatrix rigidMoments
     const vectorField& Cf = mesh.Cf().primitiveField();
     const scalarField& w = rhoAlphaf.primitiveField();
 
-    tensorField T(mesh.nCells(), Zero);
     tensorField P(mesh.nCells(), Zero);
     tensorField Q(mesh.nCells(), Zero);
 
     forAll(own, facei)
     {
         const vector Sh(Sf[facei]/magSf[facei]);
-        const tensor t(Sh*Sf[facei]);
         const tensor p(w[facei]*(Sf[facei]*Sh));
         const tensor q(w[facei]*(Sf[facei]*((Cf[facei] - X) ^ Sh)));
         for (const label c : {own[facei], nei[facei]})
         {
-            T[c] += t;
             P[c] += p;
             Q[c] += q;
         }
@@ -126,6 +124,11 @@ scalarSquareMatrix rigidMoments
     forAll(mesh.boundary(), patchi)
     {
         const fvPatch& fvp = mesh.boundary()[patchi];
+        if (!fvp.coupled())
+        {
+            // rigidForce is zero on the walls
+            continue;
+        }
         const vectorField& pSf = mesh.Sf().boundaryField()[patchi];
         const scalarField& pMagSf = mesh.magSf().boundaryField()[patchi];
         const vectorField& pCf = mesh.Cf().boundaryField()[patchi];
@@ -134,13 +137,8 @@ scalarSquareMatrix rigidMoments
         forAll(fc, i)
         {
             const vector Sh(pSf[i]/pMagSf[i]);
-            T[fc[i]] += Sh*pSf[i];
-            // rigidForce is zero on the walls
-            if (fvp.coupled())
-            {
-                P[fc[i]] += pw[i]*(pSf[i]*Sh);
-                Q[fc[i]] += pw[i]*(pSf[i]*((pCf[i] - X) ^ Sh));
-            }
+            P[fc[i]] += pw[i]*(pSf[i]*Sh);
+            Q[fc[i]] += pw[i]*(pSf[i]*((pCf[i] - X) ^ Sh));
         }
     }
 
@@ -149,10 +147,12 @@ scalarSquareMatrix rigidMoments
     tensor TA(Zero);
     tensor TB(Zero);
     const vectorField& C = mesh.C().primitiveField();
-    const scalarField& V = mesh.V().field();
-    forAll(T, c)
+    // V_c T_c^-1: geometry, kept on the mesh
+    const tensorField& VTinvs =
+        sprayGranule::faceReconstruction::New(mesh).VTinv();
+    forAll(VTinvs, c)
     {
-        const tensor VTinv(V[c]*inv(T[c]));
+        const tensor& VTinv = VTinvs[c];
         const tensor fa(VTinv & P[c]);
         const tensor fb(VTinv & Q[c]);
         // (*r) & v = r ^ v
@@ -258,8 +258,11 @@ Foam::sprayGranule::forceMoments Foam::sprayGranule::receivedMoments
     const fvMesh& mesh = F.mesh();
 
     // The solver's own operator (UEqn.H, pEqn.H)
-    const volVectorField r(fvc::reconstruct(F*mesh.magSf()));
-    const vectorField f(r.primitiveField()*mesh.V());
+    const vectorField r
+    (
+        faceReconstruction::New(mesh).reconstruct(F*mesh.magSf())
+    );
+    const vectorField f(r*mesh.V().field());
 
     forceMoments m;
     m.force = gSum(f);
