@@ -44,6 +44,7 @@ Description
 #include "rigidLiquidCorrection.H"
 #include "checkInjectionPositions.H"
 #include "checkedRead.H"
+#include "heapSettings.H"
 #include <chrono>
 #include <ctime>
 
@@ -51,6 +52,9 @@ Description
 
 int main(int argc, char *argv[])
 {
+    // Before the first field: the fluid step's temporaries reuse the heap
+    const bool heapKept = sprayGranule::keepFreedMemory();
+
     argList::addNote
     (
         "Drying of a droplet of ceramic suspension: VoF two-phase flow with"
@@ -63,6 +67,13 @@ int main(int argc, char *argv[])
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
     #include "createTime.H"
+    Info<< "Allocator: "
+        << (
+               heapKept
+             ? "freed memory kept for reuse (heapSettings.H)"
+             : "glibc's defaults (SPRAYGRANULE_MALLOC_DEFAULTS)"
+           )
+        << nl << endl;
     #include "checkStartTime.H"
     #include "createMesh.H"
     #include "createControl.H"
