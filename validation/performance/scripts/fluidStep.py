@@ -114,7 +114,7 @@ def with_(*changes):
 SMOOTH = "solver smoothSolver; smoother symGaussSeidel; tolerance %s; relTol %s;"
 # name: (application, settings (None: the tutorial's files), what)
 VARIANTS = {
-    "old": ("sprayGranuleFoam", OLD, "the settings before issue 16"),
+    "old": ("sprayGranuleFoam", OLD, "the settings before issue 16, the allocator's defaults (as then)"),
     "tutorial": ("sprayGranuleFoam", None, "the tutorial's files as they are"),
     "tutorialOldStep": ("sprayGranuleFoam", "oldStep",
                         "the tutorial's files with the old time step (maxCapillaryCo 1, maxDeltaT 2e-5)"),
@@ -152,6 +152,14 @@ VARIANTS = {
     "alphaSub2": ("sprayGranuleFoam", with_({"nAlphaSubCycles": "2"}), "nAlphaSubCycles 2"),
     "alphaLimiter1": ("sprayGranuleFoam", with_({"nLimiterIter": "1"}), "nLimiterIter 1"),
 }
+# The solver keeps freed memory for reuse (src/sprayGranule/include/
+# heapSettings.H) since 2026-12-24; before, it ran with glibc's defaults
+MALLOC_DEFAULTS = {"SPRAYGRANULE_MALLOC_DEFAULTS": "1"}
+VARIANT_ENV = {"old": MALLOC_DEFAULTS}
+VARIANTS["oldHeapKept"] = ("sprayGranuleFoam", OLD, "the settings before issue 16, freed memory kept (the solver now)")
+VARIANTS["tutorialOldStepMallocDefaults"] = (
+    "sprayGranuleFoam", "oldStep", "tutorialOldStep with the allocator's defaults")
+VARIANT_ENV["tutorialOldStepMallocDefaults"] = MALLOC_DEFAULTS
 for co in ("2", "4", "8"):
     VARIANTS["capCo" + co] = ("sprayGranuleFoam",
                               with_({CD: {"maxCapillaryCo": co, "maxDeltaT": "%g" % (2e-5 * float(co))}}),
@@ -190,9 +198,10 @@ def foamGet(case, f, entry):
     return r.stdout.strip() if r.returncode == 0 else None
 
 
-def run(cmd, cwd, log):
+def run(cmd, cwd, log, extraEnv=None):
     cwd = os.path.abspath(cwd)
     env = dict(os.environ, PWD=cwd)   # OpenFOAM takes the case from $PWD
+    env.update(extraEnv or {})
     with open(os.path.join(cwd, log), "w") as out:
         return subprocess.run(cmd, cwd=cwd, env=env, stdout=out, stderr=subprocess.STDOUT).returncode
 
@@ -262,12 +271,12 @@ def makeVariant(out, base, name, steps):
     return c, app, dt
 
 
-def measure(case, app, skip):
+def measure(case, app, skip, extraEnv=None):
     """CPU seconds per step after 'skip' steps (fluid only: minus the cloud's)."""
     for d in os.listdir(case):
         if re.match(r"^[0-9.e+-]+$", d) and d != "0":
             shutil.rmtree(os.path.join(case, d))
-    rc = run(["nice", "-n", "5", app], case, "log.run")
+    rc = run(["nice", "-n", "5", app], case, "log.run", extraEnv)
     exe, cloud, dts, cos = [], [], [], []
     lastCloud = 0.0
     for line in open(os.path.join(case, "log.run")):
@@ -338,7 +347,7 @@ def main():
 
     def one(rep, n):
         c, app, dt = cases[n]
-        r = measure(c, app, a.skip)
+        r = measure(c, app, a.skip, VARIANT_ENV.get(n))
         print("round %d %-24s %s" % (rep + 1, n, "rc %d, %d steps" % (r["rc"], r["steps"])
                                       if "step" not in r else
                                       "%.1f ms/step (fluid %.1f), dt %.3g, max Co %.3g"
