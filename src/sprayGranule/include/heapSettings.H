@@ -10,7 +10,9 @@ Description
     mapped from the kernel and unmapped again, and every page of every one
     is faulted in afresh. Measured on tutorials/singleGranule's fluid step
     (validation/performance/fluidStep): 110 ms with the defaults, 80 ms
-    with these settings, results bit for bit.
+    with these settings, results bit for bit; the peak resident memory
+    3.5 % larger on that case (169 against 163 MB), 1 % on the 200 um test
+    granule.
         M_MMAP_THRESHOLD  32 MB (glibc's largest): smaller blocks come from
                           the heap
         M_TRIM_THRESHOLD  1 GB: the heap is not given back while running
