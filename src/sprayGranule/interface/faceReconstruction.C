@@ -27,8 +27,7 @@ Foam::sprayGranule::faceReconstruction::faceReconstruction(const fvMesh& mesh)
     MeshObject<fvMesh, MoveableMeshObject, faceReconstruction>(mesh),
     SfHat_(),
     patchSfHat_(mesh.boundary().size()),
-    invT_(),
-    VTinv_(mesh.nCells())
+    invT_()
 {
     // As fvc::reconstruct builds them
     const surfaceVectorField SfHat(mesh.Sf()/mesh.magSf());
@@ -40,13 +39,6 @@ Foam::sprayGranule::faceReconstruction::faceReconstruction(const fvMesh& mesh)
         patchSfHat_[patchi] = SfHat.boundaryField()[patchi];
     }
     invT_ = inv(T.primitiveField());
-
-    const scalarField& V = mesh.V().field();
-    const tensorField& Ti = T.primitiveField();
-    forAll(VTinv_, c)
-    {
-        VTinv_[c] = V[c]*inv(Ti[c]);
-    }
 }
 
 

@@ -14,9 +14,8 @@ Description
     tensor fields. Here they are built once per mesh (with the same fvc
     operations, so the inverse is fvc's) and each call only sums S^ s over
     the faces in fvc::surfaceSum's order (internal faces, then the patches'
-    faces): the values are fvc::reconstruct's to the last bit. Also kept:
-    V_c (sum_f S^_f S_f)^-1 per cell, the rigid liquid's moments' weight
-    (rigidLiquidCorrection.C).
+    faces): the values are fvc::reconstruct's to the last bit. The inverse
+    is also the rigid liquid's moments' weight (rigidLiquidCorrection.C).
 
     A MeshObject on the fvMesh: deleted when the mesh moves or changes.
 
@@ -58,9 +57,6 @@ class faceReconstruction
         //- (sum_f S^_f S_f)^-1 per cell
         tensorField invT_;
 
-        //- V_c times inv(sum_f S^_f S_f) of that cell's own tensor
-        tensorField VTinv_;
-
 
 public:
 
@@ -83,10 +79,10 @@ public:
         //- The cell values of fvc::reconstruct(s)
         tmp<vectorField> reconstruct(const surfaceScalarField& s) const;
 
-        //- V_c inv(sum_f S^_f S_f) per cell
-        const tensorField& VTinv() const
+        //- (sum_f S^_f S_f)^-1 per cell
+        const tensorField& invT() const
         {
-            return VTinv_;
+            return invT_;
         }
 
         //- The mesh moved: build again

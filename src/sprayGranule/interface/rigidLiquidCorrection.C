@@ -92,7 +92,7 @@ tmp<surfaceScalarField> rigidForce
 // over all its faces, and F_f = w_f (S^_f . a + (r_f ^ S^_f) . b), r_f =
 // x_f - X, so sum_f S_f F_f = P_c . a + Q_c . b with
 // P_c = sum_f w_f S_f S^_f, Q_c = sum_f w_f S_f (r_f ^ S^_f). One pass
-// instead of six reconstructs; V_c T_c^-1 is faceReconstruction's.
+// instead of six reconstructs; T_c^-1 is faceReconstruction's.
 scalarSquareMatrix rigidMoments
 (
     const surfaceScalarField& rhoAlphaf,
@@ -147,12 +147,13 @@ scalarSquareMatrix rigidMoments
     tensor TA(Zero);
     tensor TB(Zero);
     const vectorField& C = mesh.C().primitiveField();
-    // V_c T_c^-1: geometry, kept on the mesh
-    const tensorField& VTinvs =
-        sprayGranule::faceReconstruction::New(mesh).VTinv();
-    forAll(VTinvs, c)
+    // T_c^-1: geometry, kept on the mesh
+    const scalarField& V = mesh.V().field();
+    const tensorField& invT =
+        sprayGranule::faceReconstruction::New(mesh).invT();
+    forAll(invT, c)
     {
-        const tensor& VTinv = VTinvs[c];
+        const tensor VTinv(V[c]*invT[c]);
         const tensor fa(VTinv & P[c]);
         const tensor fb(VTinv & Q[c]);
         // (*r) & v = r ^ v

@@ -64,8 +64,7 @@ class momentumHold
 
     // Private Member Functions
 
-        //- P and L of the first n particles (a collective call)
-        //- This processor's P and L
+        //- This processor's P and L of its first n particles
         static void localTotals
         (
             const UList<vector>& x,
@@ -123,8 +122,8 @@ public:
     // Member Functions
 
         //- Set P and L of the first n particles back to the held ones by
-        //  the rigid correction of the particles with inLiquid[i], the set
-        //  given at construction (collective)
+        //  the rigid correction of the particles with inLiquid[i], the same
+        //  set as at construction (collective)
         void restore
         (
             const UList<vector>& x,
