@@ -6,6 +6,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "demIntegrator.H"
+#include "cpuDispatch.H"
 #include "checkedRead.H"
 #include "PstreamReduceOps.H"
 
@@ -149,6 +150,7 @@ void Foam::demIntegrator::build(const bool parallel, const scalar rMaxAll)
 }
 
 
+SPRAYGRANULE_CPU_DISPATCH
 Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
 (
     const scalar deltaT,

@@ -10,6 +10,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "demIntegrator.H"
+#include "cpuDispatch.H"
 #include "PstreamReduceOps.H"
 
 Foam::scalar Foam::demIntegrator::reachDampingRate
@@ -127,6 +128,7 @@ __attribute__((always_inline)) inline bool Foam::demIntegrator::pairContact
 }
 
 
+SPRAYGRANULE_CPU_DISPATCH
 Foam::label Foam::demIntegrator::evaluateForces
 (
     const scalar dt,

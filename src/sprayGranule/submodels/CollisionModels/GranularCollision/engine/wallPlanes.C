@@ -6,6 +6,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "wallPlanes.H"
+#include "cpuDispatch.H"
 #include "wallPolyPatch.H"
 #include "SubField.H"
 #include "Pstream.H"
@@ -213,6 +214,7 @@ void Foam::wallPlanes::selectCandidates
 }
 
 
+SPRAYGRANULE_CPU_DISPATCH
 void Foam::wallPlanes::addForces
 (
     demParticles& p,
