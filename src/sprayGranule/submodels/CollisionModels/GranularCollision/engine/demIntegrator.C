@@ -352,12 +352,7 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
         }
         if (holdRigidMotion_)
         {
-            held.restore(p.x, p.v, p.invM, inLiquid_, n);
-            v2Max = 0;
-            for (label i = 0; i < n; ++i)
-            {
-                v2Max = max(v2Max, magSqr(p.v[i]));
-            }
+            v2Max = held.restore(p.x, p.v, p.invM, inLiquid_, n);
         }
         vParticleMax_ = sqrt(v2Max);
     }

@@ -49,11 +49,19 @@ void Foam::demIntegrator::contactDamping
         D[J] += Dij;
     }
 
-    // What it adds to the damping in D while it approaches for reach
+    // What it adds to the damping in D while it approaches for reach:
+    // reachDampingRate(I, J, gamma, g.h, vn*reach) from the geometry's
+    // roots (the same numbers)
     const scalar vn = -(g.vRel & g.n);
     if (vn > 0)
     {
-        newRate = max(newRate, reachDampingRate(I, J, gamma, g.h, vn*reach));
+        const demParticles& p = particles_;
+        newRate = max
+        (
+            newRate,
+            gamma*g.sqrtRBar*(std::sqrt(g.h + vn*reach) - g.sqrtH)
+           *max(p.invM[I], p.invM[J])
+        );
     }
 }
 

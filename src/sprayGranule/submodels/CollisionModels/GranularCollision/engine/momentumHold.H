@@ -123,8 +123,9 @@ public:
 
         //- Set P and L of the first n particles back to the held ones by
         //  the rigid correction of the particles with inLiquid[i], the same
-        //  set as at construction (collective)
-        void restore
+        //  set as at construction (collective). Returns the largest |v|^2
+        //  of the first n particles after it
+        scalar restore
         (
             const UList<vector>& x,
             UList<vector>& v,
@@ -135,16 +136,24 @@ public:
         {
             if (mLiquid_ <= 0)
             {
-                return;
+                scalar v2Max = 0;
+                for (label i = 0; i < n; ++i)
+                {
+                    v2Max = max(v2Max, magSqr(v[i]));
+                }
+                return v2Max;
             }
-            // P, L and the liquid set's first moment summed in one
-            // reduction (each component's sum is the one a reduction of
-            // its own gives), J about the centre in a second
-            vector P, L;
-            localTotals(x, v, invM, n, P, L);
+            // P, L and the liquid set's first moment in one pass and one
+            // reduction (each component sums the same terms in the same
+            // order as a pass of its own), J about the centre in a second
+            vector P(Zero);
+            vector L(Zero);
             vector mx(Zero);
             for (label i = 0; i < n; ++i)
             {
+                const vector q(v[i]/invM[i]);
+                P += q;
+                L += (x[i] ^ q);
                 if (inLiquid[i])
                 {
                     mx += x[i]/invM[i];
@@ -173,13 +182,16 @@ public:
             {
                 alpha = inv(J) & (dL - (c ^ dP));
             }
+            scalar v2Max = 0;
             for (label i = 0; i < n; ++i)
             {
                 if (inLiquid[i])
                 {
                     v[i] -= a + (alpha ^ (x[i] - c));
                 }
+                v2Max = max(v2Max, magSqr(v[i]));
             }
+            return v2Max;
         }
 };
 
