@@ -5,14 +5,14 @@
 
 Description
     SPRAYGRANULE_CPU_DISPATCH: the DEM engine's hot loops are compiled
-    twice, for generic x86-64 and for x86-64-v3 (AVX2), and the loader
-    picks the one the CPU runs (GCC's target_clones, an ifunc). The library
-    is compiled with -ffp-contract=off (Make/options), so the x86-64-v3
-    clone fuses no multiply-add: both clones do the same IEEE operations in
-    the same order and the results are bit for bit equal on every CPU; only
-    the encoding (three-operand VEX, fewer register copies) differs. Off
-    with -DSPRAYGRANULE_NO_CPU_DISPATCH, and where the compiler or platform
-    has no ifuncs.
+    for generic x86-64, x86-64-v3 (AVX2) and x86-64-v4 (AVX-512, whose 32
+    vector registers spare the force loop its stack spills), and the loader
+    picks the best one the CPU runs (GCC's target_clones, an ifunc). The
+    library is compiled with -ffp-contract=off (Make/options), so no clone
+    fuses a multiply-add: every clone does the same IEEE operations in the
+    same order and the results are bit for bit equal on every CPU; only the
+    encoding differs. Off with -DSPRAYGRANULE_NO_CPU_DISPATCH, and where the
+    compiler or platform has no ifuncs.
 
 \*---------------------------------------------------------------------------*/
 
@@ -22,7 +22,7 @@ Description
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) \
  && !defined(__AVX2__) && !defined(SPRAYGRANULE_NO_CPU_DISPATCH)
     #define SPRAYGRANULE_CPU_DISPATCH \
-        __attribute__((target_clones("arch=x86-64-v3", "default")))
+        __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
     #define SPRAYGRANULE_CPU_DISPATCH
 #endif

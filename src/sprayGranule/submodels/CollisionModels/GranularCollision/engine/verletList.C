@@ -8,6 +8,7 @@
 #include "verletList.H"
 #include "pointBins.H"
 #include "boundBox.H"
+#include "cpuDispatch.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -42,6 +43,7 @@ void Foam::verletList::stashHaloHistories(const demParticles& p)
 }
 
 
+SPRAYGRANULE_CPU_DISPATCH
 void Foam::verletList::build
 (
     const demParticles& p,
