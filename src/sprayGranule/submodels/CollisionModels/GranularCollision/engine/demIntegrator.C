@@ -270,10 +270,12 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
         }
         for (label i = 0; i < n; ++i)
         {
-            if (!bodyActive_)
-            {
-                p.v[i] = (p.v[i] + kickF_[i]*p.F[i])*kickV_[i];
-            }
+            // (vi in registers: see the second half-kick)
+            const vector vi
+            (
+                bodyActive_ ? p.v[i] : (p.v[i] + kickF_[i]*p.F[i])*kickV_[i]
+            );
+            p.v[i] = vi;
             p.w[i] += kickT_[i]*p.T[i];
 
             if (coupled && !bodyActive_)
@@ -285,14 +287,14 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
                 (
                     (0.5*h)
                    *(
-                        p.FcExp[i] - (p.spInvM[i]/p.invM[i])*p.v[i]
+                        p.FcExp[i] - (p.spInvM[i]/p.invM[i])*vi
                       + capCoupled*surface_.change(i)
                     )
                 );
                 p.J[i] += dJ;
                 p.K[i] += p.x[i] ^ dJ;
             }
-            p.x[i] += h*p.v[i];
+            p.x[i] += h*vi;
             if (surface_.active())
             {
                 surface_.update(i, p.x[i], p.r[i]);
@@ -328,12 +330,16 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
         scalar v2Max = 0;
         for (label i = 0; i < n; ++i)
         {
-            if (!bodyActive_)
-            {
-                p.v[i] = (p.v[i] + kickF_[i]*p.F[i])*kickV_[i];
-            }
+            // The new velocity kept in registers: reloaded after the store
+            // (w's store may alias it), a vector load across the two stores
+            // of x, y and z cannot be forwarded (measured: 1.6x the loop)
+            const vector vi
+            (
+                bodyActive_ ? p.v[i] : (p.v[i] + kickF_[i]*p.F[i])*kickV_[i]
+            );
+            p.v[i] = vi;
             p.w[i] += kickT_[i]*p.T[i];
-            v2Max = max(v2Max, magSqr(p.v[i]));
+            v2Max = max(v2Max, magSqr(vi));
 
             if (coupled && !bodyActive_)
             {
@@ -342,7 +348,7 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
                 (
                     (0.5*h)
                    *(
-                        p.FcExp[i] - (p.spInvM[i]/p.invM[i])*p.v[i]
+                        p.FcExp[i] - (p.spInvM[i]/p.invM[i])*vi
                       + capCoupled*surface_.change(i)
                     )
                 );
