@@ -358,7 +358,7 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
         }
         if (holdRigidMotion_)
         {
-            v2Max = held.restore(p.x, p.v, p.invM, inLiquid_, n);
+            held.restore(p.x, p.v, p.invM, inLiquid_, n, v2Max);
         }
         vParticleMax_ = sqrt(v2Max);
     }

@@ -248,6 +248,21 @@ private:
             const scalar dh
         ) const;
 
+        //- The same from the pair's roots sqrt(rBar), sqrt(h) (a contact's
+        //  geometry has them) and the larger inverse mass
+        static scalar reachDampingRate
+        (
+            const scalar gamma,
+            const scalar sqrtRBar,
+            const scalar h,
+            const scalar sqrtH,
+            const scalar dh,
+            const scalar invMMax
+        )
+        {
+            return gamma*sqrtRBar*(std::sqrt(h + dh) - sqrtH)*invMMax;
+        }
+
         //- A touching pair's share of the step limit: c n n into the
         //  damping tensors D of I and (own) J, and, while it approaches,
         //  what its c/m grows by within reach [s] into newRate

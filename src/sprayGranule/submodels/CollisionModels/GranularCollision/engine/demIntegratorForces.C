@@ -24,9 +24,11 @@ Foam::scalar Foam::demIntegrator::reachDampingRate
 {
     const demParticles& p = particles_;
     const scalar rBar = p.r[I]*p.r[J]/(p.r[I] + p.r[J]);
-    return
-        gamma*std::sqrt(rBar)
-       *(std::sqrt(h + dh) - std::sqrt(h))*max(p.invM[I], p.invM[J]);
+    return reachDampingRate
+    (
+        gamma, std::sqrt(rBar), h, std::sqrt(h), dh,
+        max(p.invM[I], p.invM[J])
+    );
 }
 
 
@@ -49,9 +51,8 @@ void Foam::demIntegrator::contactDamping
         D[J] += Dij;
     }
 
-    // What it adds to the damping in D while it approaches for reach:
-    // reachDampingRate(I, J, gamma, g.h, vn*reach) from the geometry's
-    // roots (the same numbers)
+    // What it adds to the damping in D while it approaches for reach
+    // (from the geometry's roots)
     const scalar vn = -(g.vRel & g.n);
     if (vn > 0)
     {
@@ -59,8 +60,11 @@ void Foam::demIntegrator::contactDamping
         newRate = max
         (
             newRate,
-            gamma*g.sqrtRBar*(std::sqrt(g.h + vn*reach) - g.sqrtH)
-           *max(p.invM[I], p.invM[J])
+            reachDampingRate
+            (
+                gamma, g.sqrtRBar, g.h, g.sqrtH, vn*reach,
+                max(p.invM[I], p.invM[J])
+            )
         );
     }
 }

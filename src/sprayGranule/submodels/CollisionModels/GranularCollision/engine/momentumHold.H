@@ -123,25 +123,21 @@ public:
 
         //- Set P and L of the first n particles back to the held ones by
         //  the rigid correction of the particles with inLiquid[i], the same
-        //  set as at construction (collective). Returns the largest |v|^2
-        //  of the first n particles after it
-        scalar restore
+        //  set as at construction (collective). v2Max, the largest |v|^2
+        //  of the first n particles, is set again where it corrects them
+        void restore
         (
             const UList<vector>& x,
             UList<vector>& v,
             const UList<scalar>& invM,
             const UList<bool>& inLiquid,
-            const label n
+            const label n,
+            scalar& v2Max
         ) const
         {
             if (mLiquid_ <= 0)
             {
-                scalar v2Max = 0;
-                for (label i = 0; i < n; ++i)
-                {
-                    v2Max = max(v2Max, magSqr(v[i]));
-                }
-                return v2Max;
+                return;
             }
             // P, L and the liquid set's first moment in one pass and one
             // reduction (each component sums the same terms in the same
@@ -182,7 +178,7 @@ public:
             {
                 alpha = inv(J) & (dL - (c ^ dP));
             }
-            scalar v2Max = 0;
+            v2Max = 0;
             for (label i = 0; i < n; ++i)
             {
                 if (inLiquid[i])
@@ -191,7 +187,6 @@ public:
                 }
                 v2Max = max(v2Max, magSqr(v[i]));
             }
-            return v2Max;
         }
 };
 

@@ -176,7 +176,6 @@ Foam::wallPlanes::wallPlanes(const wallPlanes& w)
 void Foam::wallPlanes::clearHistories()
 {
     candidates_.clear();
-    candidateParticle_.clear();
     xi_.clear();
     pending_.clear();
 }
@@ -197,7 +196,6 @@ void Foam::wallPlanes::selectCandidates
         }
     }
     candidates_.clear();
-    candidateParticle_.clear();
     xi_.clear();
     for (label i = 0; i < p.nOwn; ++i)
     {
@@ -207,7 +205,6 @@ void Foam::wallPlanes::selectCandidates
             {
                 const label iw = i*nW + wi;
                 candidates_.append(iw);
-                candidateParticle_.append(i);
                 const auto it = pending_.find(iw);
                 xi_.append(it == pending_.end() ? vector::zero : it->second);
             }
@@ -241,7 +238,7 @@ void Foam::wallPlanes::addForces
     forAll(candidates_, k)
     {
         const label iw = candidates_[k];
-        const label i = candidateParticle_[k];
+        const label i = iw/nW;
         const label wi = iw - i*nW;
         vector& xi = xi_[k];
         const scalar d = distance(wi, p.x[i]);

@@ -59,10 +59,6 @@ class wallPlanes
         //- (particle, wall) pairs within the skin, as i*nWalls + wall
         DynamicList<label> candidates_;
 
-        //- The particle of each candidate (its key over size(), kept to
-        //  spare the force loop an integer division per candidate)
-        DynamicList<label> candidateParticle_;
-
         //- Tangential history of each candidate
         DynamicList<vector> xi_;
 
@@ -143,7 +139,6 @@ public:
             {
                 return
                     demMemory::bytes(candidates_) + demMemory::bytes(xi_)
-                  + demMemory::bytes(candidateParticle_)
                   + demMemory::bytes(pending_)
                   + demMemory::bytes(point_) + demMemory::bytes(normal_);
             }
