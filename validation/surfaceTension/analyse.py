@@ -146,11 +146,12 @@ for s in ("s0", "s10"):
         row("endTime_" + q, float(last[-1][0]) if last else float("nan"), "", "s", float("nan"))
 
 # 3. Serial against 2 ranks (today's CSF for reference: the difference is
-#    the linear solvers')
+#    the linear solvers'; the tolerance is Alltest's, from fvSolution's:
+#    p_rgh to 1e-7, U to 1e-8)
 from spurious import compare  # noqa: E402
 for o in ("today", "default"):
     ser, par = os.path.join(work, "serial_static_" + o), os.path.join(work, "parallel_static_" + o)
-    row("parallelPeakURelDiff_static_" + o, compare(ser, par), 1e-5 if o == "default" else "", "-",
+    row("parallelPeakURelDiff_static_" + o, compare(ser, par), 1e-4 if o == "default" else "", "-",
         runtime(par))
 nfp = run("netForce.py", os.path.join(work, "parallel_static_default", "log.sprayGranuleFoam"))
 row("parallelNetForceRelAfter_static", nfp.get("maxRelAfter", float("nan")), 1e-12, "-",
