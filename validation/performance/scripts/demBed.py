@@ -31,12 +31,15 @@ children; stock: 2 x the master's ExecutionTime), and over 2 x the wall
 time.
 
 Peak memory: VmHWM of every rank, summed (the driver reads
-/proc/self/status), over the particle count.
+/proc/self/status), over the particle count; and the engine's own data
+(its 'DEM data ... bytes per particle at most' line: particles, list,
+histories, halos, walls, start states), apart from the mesh and libraries.
 
 Writes results.csv (quantity,value,target,unit,runtime_s, through the
 validation kit bin/sgResults.py), prints PASS/FAIL per target
 (engine/LIGGGHTS >= 1.5 on the packed phase serial, >= 1.5 per core on 2
-ranks, engine/stock >= 20) and exits non-zero on a miss.
+ranks, engine/stock >= 20, the engine's own data <= 1000 B per particle
+serial and on 2 ranks) and exits non-zero on a miss.
 
 --quick (demBed/Alltest): the ratios measured side by side on short runs
 (QUICK_STEPS per segment, QUICK_STOCK_STEPS of the stock run), serial only,
@@ -83,6 +86,7 @@ TARGET_LIGGGHTS_2 = 1.5   # the same per core on 2 ranks
 MPIRUN = ["mpirun", "--allow-run-as-root", "--mca", "mpi_yield_when_idle",
           "1", "-np", "2"]
 TARGET_STOCK = 20.0
+TARGET_DEM_BYTES = 1000.0  # issue 16: the DEM's own data <= 1 kB per particle
 
 # Figures of the reference README (same machine type), used when LIGGGHTS
 # cannot run here
@@ -143,6 +147,12 @@ def run_engine(out, adaptive=False, nProcs=1):
            (re.match(r"^VmHWM (\d+) kB", l)
             for l in open(os.path.join(d, "log.run"))) if m]
     rss = hwm[-1] if hwm else float("nan")
+    # The engine's own data (particles, lists, histories, halos, walls, start
+    # states) at its largest, per particle (of the master's, on 2 ranks)
+    dem = [float(m.group(1)) for m in
+           (re.search(r"DEM data ([0-9.eE+-]+) bytes per particle", l)
+            for l in open(os.path.join(d, "log.run"))) if m]
+    demBytes = dem[-1] if dem else float("nan")
     # evolveCpu: the largest rank's; cpuSum: all ranks'
     rows = [(r["t"], r["parcels"], r["KE"], r["contacts"], r["xMean"][2],
              r["evolve"], r["cpuSum"])
@@ -166,7 +176,7 @@ def run_engine(out, adaptive=False, nProcs=1):
         packedWall=n*NSTEPS/(nProcs*wPacked),
         cpu=rows[-1][6],
         nSub=sum(sgLog.values(os.path.join(d, "log.run"), "demSubSteps")),
-        wall=wall, rss=rss, n=n,
+        wall=wall, rss=rss, demBytes=demBytes, n=n,
         KE=(rows[nFluid - 1][2], rows[-1][2]),
         contacts=(rows[nFluid - 1][3], rows[-1][3]),
         zMean=(rows[nFluid - 1][4], rows[-1][4]))
@@ -366,7 +376,14 @@ def main():
         % (rES, TARGET_STOCK))
     out("engine_peak_memory_per_particle", e["rss"]/e["n"], "", "B", e["wall"])
     if args.quick:
+        # the short runs hold a fraction of the packed bed's contacts
+        out("engine_dem_data_per_particle", e["demBytes"], "", "B", e["wall"])
         return res.status()
+    out("engine_dem_data_per_particle", e["demBytes"], "<= %g" % TARGET_DEM_BYTES, "B",
+        e["wall"], e["demBytes"] <= TARGET_DEM_BYTES,
+        "the engine's own data (particles, list, histories, walls, start states) at its "
+        "largest: %.0f B per particle, serial (target <= %g B; the process's peak, mesh and "
+        "libraries included: %.3g kB)" % (e["demBytes"], TARGET_DEM_BYTES, e["rss"]/e["n"]/1e3))
     out("engine_adaptive_cpu_saving", saving, "", "-", a["wall"])
     out("engine_adaptive_packing_change", dPacking, "<= %g" % TOL_PACKING, "-",
         a["wall"], dPacking <= TOL_PACKING,
@@ -399,6 +416,10 @@ def main():
     out("engine_np2_packed", e2["packed"], "", "particle-steps/s/core", e2["wall"])
     out("engine_np2_packed_wall", e2["packedWall"], "", "particle-steps/s/core", e2["wall"])
     out("engine_np2_peak_memory_per_particle", e2["rss"]/e2["n"], "", "B", e2["wall"])
+    out("engine_np2_dem_data_per_particle", e2["demBytes"], "<= %g" % TARGET_DEM_BYTES, "B",
+        e2["wall"], e2["demBytes"] <= TARGET_DEM_BYTES,
+        "the engine's own data at its largest on 2 ranks, halos included: %.0f B per own "
+        "particle of rank 0 (target <= %g B)" % (e2["demBytes"], TARGET_DEM_BYTES))
     if s2:
         out("stock_pairCollision_np2_collapse", s2["collapse"], "",
             "particle-steps/s/core", s2["wall"])

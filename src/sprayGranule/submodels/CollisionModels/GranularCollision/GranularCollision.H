@@ -120,12 +120,13 @@ class GranularCollision
 
         typedef typename CloudType::parcelType parcelType;
 
-        //- Start state of a parcel at the beginning of the fluid step
+        //- Start state of a parcel at the beginning of the fluid step (its
+        //  angular velocity is the parcel's: the tracking between does not
+        //  change it, nSubCycles zeroes the torque of its half-steps)
         struct startState
         {
             vector x;
             vector U;
-            vector omega;
 
             //- Contact force and torque of the last sub-step before, which
             //  the first half-step uses (as the stock leapfrog does)

@@ -221,7 +221,7 @@ Foam::GranularCollision<CloudType>::gather(CloudType& cloud)
             const startState& s = it->second;
             d.x[i] = s.x;
             d.v[i] = s.U;
-            d.w[i] = dem_.rotates() ? s.omega : Zero;
+            d.w[i] = dem_.rotates() ? p.omega() : Zero;
 
             // The fluid force at the start, linearised in v
             d.Ffluid[i] = s.Fexp;
@@ -448,7 +448,7 @@ Foam::label Foam::GranularCollision<CloudType>::nSubCycles() const
         start_[demParticles::key(p.origProc(), p.origId())] =
             startState
             {
-                p.position(), p.U(), p.omega(), p.f(), p.torque(),
+                p.position(), p.U(), p.f(), p.torque(),
                 FcExp + Fncp.Su(), FcExp, Fcp.Sp(), capD, capN
             };
 

@@ -112,25 +112,47 @@ struct demParticles
             return x.size();
         }
 
+        //- Size l for n, its capacity grown with 1/16 slack
+        template<class T>
+        static void fit(DynamicList<T>& l, const label n)
+        {
+            demMemory::reserve(l, n, 16);
+            l.setSize(n);
+        }
+
         //- Size every array for n own particles and no halo
         void setOwn(const label n)
         {
             nOwn = n;
-            x.setSize(n);
-            v.setSize(n);
-            w.setSize(n);
-            r.setSize(n);
-            invM.setSize(n);
-            invI.setSize(n);
-            alpha.setSize(n);
-            id.setSize(n);
-            F.setSize(n);
-            T.setSize(n);
-            Ffluid.setSize(n);
-            spInvM.setSize(n);
-            FcExp.setSize(n);
-            J.setSize(n);
-            K.setSize(n);
+            fit(x, n);
+            fit(v, n);
+            fit(w, n);
+            fit(r, n);
+            fit(invM, n);
+            fit(invI, n);
+            fit(alpha, n);
+            fit(id, n);
+            fit(F, n);
+            fit(T, n);
+            fit(Ffluid, n);
+            fit(spInvM, n);
+            fit(FcExp, n);
+            fit(J, n);
+            fit(K, n);
+        }
+
+        //- Room for n own and halo particles in the shared arrays, before
+        //  the halo is appended
+        void reserveShared(const label n)
+        {
+            demMemory::reserve(x, n, 16);
+            demMemory::reserve(v, n, 16);
+            demMemory::reserve(w, n, 16);
+            demMemory::reserve(r, n, 16);
+            demMemory::reserve(invM, n, 16);
+            demMemory::reserve(invI, n, 16);
+            demMemory::reserve(alpha, n, 16);
+            demMemory::reserve(id, n, 16);
         }
 
         //- Drop the halo particles

@@ -107,6 +107,10 @@ void Foam::particleHalo::select
 
     p.dropHalos();
 
+    // Every processor's halo read first, so that the arrays take them at
+    // their exact size
+    List<List<haloParticle>> bufs(nProcs);
+    label nHalo = 0;
     for (label proci = 0; proci < nProcs; ++proci)
     {
         if (proci == me)
@@ -116,28 +120,38 @@ void Foam::particleHalo::select
         UIPstream str(proci, pBufs);
         label m = 0;
         str >> m;
-        recvStart_[proci] = p.size();
         recvSize_[proci] = m;
         recvBuf_[proci].setSize(3*m + 1);
         if (m)
         {
-            List<haloParticle> buf(m);
+            bufs[proci].setSize(m);
             str.read
             (
-                reinterpret_cast<char*>(buf.data()),
-                buf.size()*sizeof(haloParticle)
+                reinterpret_cast<char*>(bufs[proci].data()),
+                m*sizeof(haloParticle)
             );
-            for (const haloParticle& h : buf)
-            {
-                p.id.append(h.id);
-                p.x.append(h.x);
-                p.v.append(h.v);
-                p.w.append(h.w);
-                p.r.append(h.r);
-                p.invM.append(h.invM);
-                p.invI.append(h.invI);
-                p.alpha.append(h.alpha);
-            }
+        }
+        nHalo += m;
+    }
+    p.reserveShared(p.size() + nHalo);
+
+    for (label proci = 0; proci < nProcs; ++proci)
+    {
+        if (proci == me)
+        {
+            continue;
+        }
+        recvStart_[proci] = p.size();
+        for (const haloParticle& h : bufs[proci])
+        {
+            p.id.append(h.id);
+            p.x.append(h.x);
+            p.v.append(h.v);
+            p.w.append(h.w);
+            p.r.append(h.r);
+            p.invM.append(h.invM);
+            p.invI.append(h.invI);
+            p.alpha.append(h.alpha);
         }
     }
 }

@@ -74,14 +74,21 @@ void Foam::verletList::build
     haloHistoryMap oldHalo;
     oldHalo.swap(pendingHalo_);
 
+    // Room for as many pairs as the last build had, and 1/8
+    const label nPairs0 = nbr_.size() + nbr_.size()/8;
+    const label nHaloPairs0 = haloNbr_.size() + haloNbr_.size()/8;
     first_.setSize(n + 1);
     first_[0] = 0;
     nbr_.clear();
     history_.clear();
+    demMemory::reserve(nbr_, nPairs0, 4);
+    demMemory::reserve(history_, nPairs0, 4);
     haloFirst_.setSize(n + 1);
     haloFirst_[0] = 0;
     haloNbr_.clear();
     haloHistory_.clear();
+    demMemory::reserve(haloNbr_, nHaloPairs0, 4);
+    demMemory::reserve(haloHistory_, nHaloPairs0, 4);
     xBuild_ = p.x;
     ++nBuilds_;
 
@@ -155,6 +162,14 @@ void Foam::verletList::build
         first_[i+1] = nbr_.size();
         haloFirst_[i+1] = haloNbr_.size();
     }
+
+    // Kept until the next build: what the first build's (or a larger
+    // one's) doubling left over given back
+    demMemory::trim(xBuild_);
+    demMemory::trim(nbr_);
+    demMemory::trim(history_);
+    demMemory::trim(haloNbr_);
+    demMemory::trim(haloHistory_);
 }
 
 
