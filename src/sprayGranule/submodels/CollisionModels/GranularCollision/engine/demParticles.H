@@ -141,10 +141,11 @@ struct demParticles
             fit(K, n);
         }
 
-        //- Room for n own and halo particles in the shared arrays, before
-        //  the halo is appended
-        void reserveShared(const label n)
+        //- Drop the halo particles and make room for nHalo new ones in
+        //  the shared arrays (their appends would double the capacity)
+        void dropHalos(const label nHalo)
         {
+            const label n = nOwn + nHalo;
             demMemory::reserve(x, n, 16);
             demMemory::reserve(v, n, 16);
             demMemory::reserve(w, n, 16);
@@ -153,11 +154,6 @@ struct demParticles
             demMemory::reserve(invI, n, 16);
             demMemory::reserve(alpha, n, 16);
             demMemory::reserve(id, n, 16);
-        }
-
-        //- Drop the halo particles
-        void dropHalos()
-        {
             x.setSize(nOwn);
             v.setSize(nOwn);
             w.setSize(nOwn);

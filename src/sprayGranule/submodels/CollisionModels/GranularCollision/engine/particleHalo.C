@@ -105,10 +105,8 @@ void Foam::particleHalo::select
     }
     pBufs.finishedSends();
 
-    p.dropHalos();
-
     // Every processor's halo read first, so that the arrays take them at
-    // their exact size
+    // their size
     List<List<haloParticle>> bufs(nProcs);
     label nHalo = 0;
     for (label proci = 0; proci < nProcs; ++proci)
@@ -133,7 +131,7 @@ void Foam::particleHalo::select
         }
         nHalo += m;
     }
-    p.reserveShared(p.size() + nHalo);
+    p.dropHalos(nHalo);
 
     for (label proci = 0; proci < nProcs; ++proci)
     {
