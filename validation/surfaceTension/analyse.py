@@ -126,24 +126,25 @@ for s in ("s0", "s10"):
         text = open(log).read()
         ended = "End\n" in text
         q = "granule_%s_%s" % (o, s)
-        row("netForce_" + q, nf.get("maxForce", float("nan")), "", "N", float("nan"))
-        row("netTorque_" + q, nf.get("maxTorque", float("nan")), "", "N m", float("nan"))
-        row("netForceScale_" + q, nf.get("maxScale", float("nan")), "", "N", float("nan"))
+        rt = runtime(c)
+        row("netForce_" + q, nf.get("maxForce", float("nan")), "", "N", rt)
+        row("netTorque_" + q, nf.get("maxTorque", float("nan")), "", "N m", rt)
+        row("netForceScale_" + q, nf.get("maxScale", float("nan")), "", "N", rt)
         if o == "default":
-            row("netForceAfter_" + q, nf.get("maxForceAfter", float("nan")), "", "N", float("nan"))
-            row("netTorqueAfter_" + q, nf.get("maxTorqueAfter", float("nan")), "", "N m", float("nan"))
-            row("netForceRelAfter_" + q, nf.get("maxRelAfter", float("nan")), 1e-12, "-", float("nan"))
-        row("cpuPerStep_" + q, nf.get("cpuPerStep", float("nan")), "", "s", float("nan"))
-        row("endedNormally_" + q, 1.0 if ended else 0.0, "", "-", float("nan"))
+            row("netForceAfter_" + q, nf.get("maxForceAfter", float("nan")), "", "N", rt)
+            row("netTorqueAfter_" + q, nf.get("maxTorqueAfter", float("nan")), "", "N m", rt)
+            row("netForceRelAfter_" + q, nf.get("maxRelAfter", float("nan")), 1e-12, "-", rt)
+        row("cpuPerStep_" + q, nf.get("cpuPerStep", float("nan")), "", "s", rt)
+        row("endedNormally_" + q, 1.0 if ended else 0.0, "", "-", rt)
         gm = subprocess.run([sys.executable, os.path.join(HERE, "..", "..", "bin", "granuleMotion"), c],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True).stdout
         open(os.path.join(c, "granuleMotion.txt"), "w").write(gm)
         # the last written time: "time N rmsRadius |V|[mm/s] |omega|[rad/s] ..."
         last = [l.split() for l in gm.splitlines() if l.strip() and not l.startswith("#")]
         V, om = (float(last[-1][3]) * 1e-3, float(last[-1][4])) if last else (float("nan"),) * 2
-        row("driftSpeed_" + q, V, "", "m/s", float("nan"))
-        row("spin_" + q, om, "", "rad/s", float("nan"))
-        row("endTime_" + q, float(last[-1][0]) if last else float("nan"), "", "s", float("nan"))
+        row("driftSpeed_" + q, V, "", "m/s", rt)
+        row("spin_" + q, om, "", "rad/s", rt)
+        row("endTime_" + q, float(last[-1][0]) if last else float("nan"), "", "s", rt)
 
 # 3. Serial against 2 ranks (today's CSF for reference: the difference is
 #    the linear solvers'; the tolerance is Alltest's, from fvSolution's:
