@@ -429,7 +429,8 @@ def agglomerate(work, np_, steps=50, endTime=3e-5, writeInterval=10):
 def bad_input(work):
     """Each bad coefficient must stop the solver with a FatalIOError that
     names the keyword and the file; omegaWet > omegaDry and too few steps
-    per contact only warn. Returns (name, ok, detail) triples."""
+    per contact only warn. Returns (name, ok, detail, runtime) tuples
+    (runtime: the solver run's wall-clock s, 0 when there was none)."""
     base = os.path.join(work, 'badInput_base')
     parts = [((0.5 * BOX[0] - 1.5 * R, Y0, Z0), (0.1, 0, 0), D),
              ((0.5 * BOX[0] + 1.5 * R, Y0, Z0), (-0.1, 0, 0), D)]
@@ -463,12 +464,14 @@ def bad_input(work):
         text = open(path).read()
         new = re.sub(pat, rep, text, count=1)
         if new == text:
-            out.append((name, False, 'pattern not found'))
+            out.append((name, False, 'pattern not found', 0.0))
             continue
         open(path, 'w').write(new)
+        t0 = time.time()
         r = subprocess.run(['sprayGranuleFoam', '-case', case],
                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                            universal_newlines=True)
+        runtime = time.time() - t0
         log = r.stdout
         isFatal = 'FOAM FATAL IO ERROR' in log
         hasFile = 'kinematicCloudProperties' in log
@@ -480,5 +483,5 @@ def bad_input(work):
         detail = ('exit %d, %s, file %s, missing words %s'
                   % (r.returncode, 'FatalIOError' if isFatal else 'no FatalIOError',
                      'named' if hasFile else 'not named', missing or 'none'))
-        out.append((name, ok, detail))
+        out.append((name, ok, detail, runtime))
     return out

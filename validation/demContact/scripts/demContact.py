@@ -62,10 +62,11 @@ class Report:
                (' ' + what) if what else ''),
             value=value, target=target, unit=unit, runtime=float(runtime))
 
-    def verdict(self, name, ok, text):
-        """A check that is not one number against a reference (row 1/0)"""
+    def verdict(self, name, ok, text, runtime):
+        """A check that is not one number against a reference (row 1/0);
+        runtime: the wall-clock s of the run(s) it judges"""
         return self.res.verdict(name, ok, text, value=int(ok), target='>0.5',
-                                unit='pass')
+                                unit='pass', runtime=float(runtime))
 
     def record(self, name, value, target, unit, runtime):
         """A figure without a verdict"""
@@ -117,7 +118,8 @@ def verification(a, work, rep, out, engine):
         eRef = ref.restitution(MASS, R, EBAR, gamma, v, steps=20000)
         tRef = time.time() - t0
         eSer, x = ref.restitution_series(MASS, R, EBAR, gamma, v)
-        damped.append(dict(v=v, e=r['e'], eRef=eRef, eSer=eSer, gamma=gamma))
+        damped.append(dict(v=v, e=r['e'], eRef=eRef, eSer=eSer, gamma=gamma,
+                           runtime=r['runtime']))
         rep.check(pre + 'damped e at v = %g m/s' % v, r['e'], eRef, 0.01, '-',
                   r['runtime'], what='(reference: 20000 steps/contact, %.2f s)'
                   % tRef)
@@ -137,7 +139,8 @@ def verification(a, work, rep, out, engine):
         mono = all(damped[i + 1]['e'] < damped[i]['e']
                    for i in range(len(damped) - 1))
         rep.verdict(pre + 'damped e falls with impact speed', mono,
-                    ', '.join('%.4f' % d['e'] for d in damped))
+                    ', '.join('%.4f' % d['e'] for d in damped),
+                    sum(d['runtime'] for d in damped))
 
     # 2b. Overdamped pair (gamma 3000 Pa s: the damping time is ~1/100 of
     #     the contact time; a step of t_c/50 made the explicit damping gain
@@ -160,7 +163,7 @@ def verification(a, work, rep, out, engine):
                   r['runtime'], what='(reference: 20000 steps/contact)')
         rep.verdict(tag + ' kinetic energy never above the start',
                     r['keMaxRatio'] <= 1 + 1e-9,
-                    'largest written/initial %.6g' % r['keMaxRatio'])
+                    'largest written/initial %.6g' % r['keMaxRatio'], r['runtime'])
 
     # 3. Cohesive pair at rest (dry, alpha = 0), and the pull-off force
     wet, dry = 20e3, 150e3
@@ -199,7 +202,7 @@ def verification(a, work, rep, out, engine):
         rep.check(pre + 'rotation none: distance to the stop', s['distance'],
                   s['distanceRef'], 0.02, 'm', s['runtime'], what='(v0^2/(2 mu g))')
         rep.verdict(pre + 'rotation none: no angular momentum', s['Lmax'] == 0,
-                    'largest |L| component %g kg m^2/s' % s['Lmax'])
+                    'largest |L| component %g kg m^2/s' % s['Lmax'], s['runtime'])
 
     # 4c. A wall patch without a wall contact law: the patch interaction
     #     alone acts. The engine meets the wall when it moves a parcel to
@@ -219,7 +222,7 @@ def verification(a, work, rep, out, engine):
                    'stock pair path is 1e-6 m ahead as well)')
     rep.verdict(pre + 'wall rebound: no parcel held at the face',
                 rb['nPinned'] == 0,
-                '%d "hit a boundary face" warnings' % rb['nPinned'])
+                '%d "hit a boundary face" warnings' % rb['nPinned'], rb['runtime'])
     if engine:
         # 2 ranks: it crosses the processor boundary on its way in and out
         x0 = 0.5 * BOX[0] + 3 * R
@@ -233,7 +236,8 @@ def verification(a, work, rep, out, engine):
                     'position difference %.3g m, velocity difference %.3g '
                     'm/s (tolerance 1e-12), x %.6g m, U %.6g m/s serial, '
                     '%d warnings' % (dx, du, ser['cloud']['positions'][0][0],
-                                     ser['cloud']['U'][0][0], par['nPinned']))
+                                     ser['cloud']['U'][0][0], par['nPinned']),
+                    ser['runtime'] + par['runtime'])
     es = wall_hit(work, 'escape')
     # The engine's rebound without wall planes is a step's end rebound: it
     # says so at the start (the stock path tracks the rebound itself)
@@ -242,11 +246,11 @@ def verification(a, work, rep, out, engine):
                     if engine else 'no warning on the stock path'),
                 rb['warned'] == engine and not es['warned'],
                 'warning in the rebound case: %s, in the escape case: %s'
-                % (rb['warned'], es['warned']))
+                % (rb['warned'], es['warned']), rb['runtime'] + es['runtime'])
     rep.verdict(pre + 'wall escape: the parcel leaves',
                 es['nEnd'] == 0 and es['nEscape'] == 1,
                 '%d parcels at the end, escape count %d (expected 0 and 1)'
-                % (es['nEnd'], es['nEscape']))
+                % (es['nEnd'], es['nEscape']), es['runtime'])
 
     # 5. Wet/dry blend: alpha at the particles from the field
     alphas = [0.25] if a.quick else [1.0, 0.5, 0.4, 0.25, 0.1, 0.0]
@@ -262,6 +266,7 @@ def verification(a, work, rep, out, engine):
     # lies on the processor patch, where the positions check once took the
     # gas half for outside the drop and refused 180 of 360 particles
     if a.quick and not engine:
+        tSer = tPar = 0.0
         try:
             ser, nSer, tSer, n0, _ = agglomerate(work, 1, 50, 2e-6, 1)
             par, nPar, tPar, _, _ = agglomerate(work, 2, 50, 2e-6, 1)
@@ -274,7 +279,7 @@ def verification(a, work, rep, out, engine):
                     % (nSer, N0, nPar, N0, dev))
         except RuntimeError as e:
             ok, text = False, str(e)
-        rep.verdict('parallel agglomerate start', ok, text)
+        rep.verdict('parallel agglomerate start', ok, text, tSer + tPar)
     if not a.quick:
         ser, nSer, tSer, n0, _ = agglomerate(work, 1)
         par, nPar, tPar, _, _ = agglomerate(work, 2)
@@ -286,7 +291,8 @@ def verification(a, work, rep, out, engine):
                     ok, '%d/%d particles serial, %d/%d on 2 processors, '
                     'largest position difference %.3g d (tolerance 1e-6 d; '
                     'particles moved up to %.3g d), run time %.2f s serial, '
-                    '%.2f s on 2' % (nSer, N0, nPar, N0, dev, moved, tSer, tPar))
+                    '%.2f s on 2' % (nSer, N0, nPar, N0, dev, moved, tSer, tPar),
+                    tSer + tPar)
         rep.record(pre.replace(' ', '_') + 'agglomerate_particles_np2', nPar, N0, '-', tPar)
         rep.record(pre.replace(' ', '_') + 'agglomerate_maxDisplacement', moved, None, 'd', tSer)
 
@@ -337,20 +343,23 @@ def main():
     # that model's cases is then left out)
     sweep, damped, blend, roll = [], [], [], None
     for engine in (False, True) if a.model in ('both', 'engine') else (False,):
+        t0 = time.time()
         try:
             got = verification(a, work, rep, out, engine)
         except RuntimeError as e:
-            rep.verdict('engine cases' if engine else 'cases', False, str(e))
+            rep.verdict('engine cases' if engine else 'cases', False, str(e),
+                        time.time() - t0)
             continue
         if not engine:
             sweep, damped, blend, roll = got
 
     # Bad input: a FatalIOError naming the keyword and the file, or a warning
+    t0 = time.time()
     try:
-        for name, ok, detail in bad_input(work):
-            rep.verdict('bad input ' + name, ok, detail)
+        for name, ok, detail, runtime in bad_input(work):
+            rep.verdict('bad input ' + name, ok, detail, runtime)
     except RuntimeError as e:
-        rep.verdict('bad input', False, str(e))
+        rep.verdict('bad input', False, str(e), time.time() - t0)
 
     plots(out, sweep if len(sweep) > 1 else None,
           damped if len(damped) > 1 else None,
