@@ -162,19 +162,23 @@ def lattice_balls(work, quick):
             curves[(lat, s)] = []
         for n in sizes:
             acc = {s: 0.0 for s in shifts}
+            # each row's run time: the packings of this size and their
+            # analyses at its shift
+            sec = {s: 0.0 for s in shifts}
             count = 0
             for seed in seeds:
                 name = "%s_%d_%d" % (lat, n, seed)
-                pack(case, name, n * D, method=lat, seed=seed)
+                tp = pack(case, name, n * D, method=lat, seed=seed)
                 for s in shifts:
-                    summ, _, _ = analyse(case, name, shift=s)
+                    summ, ta, _ = analyse(case, name, shift=s)
                     acc[s] += summ["packingDensity"] / len(seeds)
+                    sec[s] += tp + ta
                     count = summ["nParticles"]
             for s in shifts:
                 bias = acc[s] / exact - 1
                 curves[(lat, s)].append((n, bias))
                 report("latticeBias_%s_R%dd_s%g" % (lat, n, s), 100 * bias,
-                       "%")
+                       "%", "%.2f" % sec[s])
             print("    %s R = %2d d, N = %6d: bias %s" % (
                 lat, n, count, ", ".join("s=%g %+.2f %%" % (s, 100 * (
                     acc[s] / exact - 1)) for s in shifts)), flush=True)
@@ -184,7 +188,7 @@ def lattice_balls(work, quick):
         check("latticeBias_%s_R16d" % lat, abs(b[16]) * 100, "<", 2.0, "%",
               "%.1f" % runtime, "(|bias| of the s=0.5 hull density, R=16d)")
         check("latticeBiasShrink_%s" % lat, abs(b[16]) / abs(b[4]), "<", 0.3,
-              "", "", "(|bias(16d)|/|bias(4d)|)")
+              "", "%.1f" % runtime, "(|bias(16d)|/|bias(4d)|)")
     plot_lattice(work, curves, shifts)
 
 
@@ -221,20 +225,22 @@ def random_dense(work):
     parts = particles(out)
     shutil.copy(os.path.join(out, "profile.png"),
                 os.path.join(HERE, "randomDense_profile.png"))
-    srad, _, _ = analyse(case, "dense", shift=0.5,
-                         extra=["-shiftMethod", "radial"])
+    srad, trad, _ = analyse(case, "dense", shift=0.5,
+                            extra=["-shiftMethod", "radial"])
     s10, _, _ = analyse(case, "dense", shift=1.0)
     n = int(s05["nParticles"])
-    report("randomDense_phiHull_s0.5_radial", srad["packingDensity"], "")
+    report("randomDense_phiHull_s0.5_radial", srad["packingDensity"], "",
+           "%.2f" % trad)
     check("randomDense_radialVsNormalShift", abs(srad["packingDensity"]
-          / s05["packingDensity"] - 1) * 100, "<", 1.0, "%", "",
+          / s05["packingDensity"] - 1) * 100, "<", 1.0, "%",
+          "%.2f" % (ta + trad),
           "(radial %.4f vs normal %.4f: the same on a ball)"
           % (srad["packingDensity"], s05["packingDensity"]))
-    report("randomDense_N", n, "")
+    report("randomDense_N", n, "", "%.2f" % ta)
     report("randomDense_phiHull_s0.5", s05["packingDensity"], "",
            "%.2f" % ta)
     report("randomDense_biasHull_s0.5", 100 * (s05["packingDensity"] / 0.6
-           - 1), "%")
+           - 1), "%", "%.2f" % ta)
     check("randomDense_phiHull_s1", abs(s10["packingDensity"] / 0.6 - 1)
           * 100, "<", 3.0, "%", "%.2f" % ta,
           "(|phi/0.6 - 1|, phi = %.4f, N = %d; s = 0.5 gives %.4f)"
@@ -243,13 +249,13 @@ def random_dense(work):
                 and p["radius"] < R - 3 * D]
     vp = sum(PI / 6 * p["d"] ** 3 for p in interior)
     vv = sum(p["voronoiVolume"] for p in interior)
-    report("randomDense_phiVoronoiBulkValue", vp / vv, "")
+    report("randomDense_phiVoronoiBulkValue", vp / vv, "", "%.2f" % ta)
     check("randomDense_phiVoronoiBulk", abs(vp / vv / 0.6 - 1) * 100, "<",
-          5.0, "%", "", "(bulk r < R - 3d: %.4f vs 0.6)" % (vp / vv))
+          5.0, "%", "%.2f" % ta, "(bulk r < R - 3d: %.4f vs 0.6)" % (vp / vv))
     tiling = abs(sum(p["voronoiVolume"] for p in parts) / s05["hullVolume"]
                  - 1)
     check("randomDense_voronoiTiling", tiling, "<", 1e-9, "",
-          "", "(|sum V_voronoi / V_hull - 1|)")
+          "%.2f" % ta, "(|sum V_voronoi / V_hull - 1|)")
     return tp
 
 
@@ -267,7 +273,7 @@ def hollow_shells(work, quick):
               "d", "%.2f" % ta, "(|core - Ri|/d, core %.1f um, Ri %.0f um)"
               % (summ["coreRadius"] * 1e6, Ri * 1e6))
         check(name + "_outer", abs(summ["outerRadius"] - Ro) / D, "<", 1.0,
-              "d", "", "(|outer - Ro|/d, outer %.1f um)"
+              "d", "%.2f" % ta, "(|outer - Ro|/d, outer %.1f um)"
               % (summ["outerRadius"] * 1e6))
         shutil.copy(os.path.join(out, "profile.png"),
                     os.path.join(HERE, name + "_profile.png"))
@@ -323,7 +329,7 @@ def run_times(work, tpDense):
     # The paper's drop: 30 vol% of 20 um in 500 um
     tp = pack(case, "drop", 250e-6, fraction=0.3)
     summ, ta, _ = analyse(case, "drop")
-    report("packDrop_N", summ["nParticles"], "")
+    report("packDrop_N", summ["nParticles"], "", "%.2f" % ta)
     check("packDrop_fraction", abs(summ["particleVolume"]
           / (4 / 3 * PI * 250e-6 ** 3) - 0.3), "<", 1e-3, "", "%.2f" % tp,
           "(|achieved - 0.3|, N = %d)" % summ["nParticles"])
@@ -357,10 +363,11 @@ def cloud_case(work):
         ["decomposePar", "-latestTime"],
     ]
     t0 = time.time()
+    sec = {}
     for cmd in steps:
-        rc, _ = run(cmd, case, os.path.join(case, "log." + cmd[0]))
+        rc, sec[cmd[0]] = run(cmd, case, os.path.join(case, "log." + cmd[0]))
         if rc != 0:
-            check("cloudCase_" + cmd[0], 1, "<", 0.5, "", "",
+            check("cloudCase_" + cmd[0], 1, "<", 0.5, "", "%.2f" % sec[cmd[0]],
                   "(%s failed: see %s/log.%s)" % (cmd[0], case, cmd[0]))
             return
     time_dir = sorted(d for d in os.listdir(
@@ -372,9 +379,12 @@ def cloud_case(work):
         serial = next(csv.DictReader(f))
     shutil.copy(os.path.join(out, "profile.png"),
                 os.path.join(HERE, "cloud_profile.png"))
-    pos, _, _ = analyse(case, "kinematicCloudPositions")
+    pos, tpos, _ = analyse(case, "kinematicCloudPositions")
+    # the rows that compare the cloud's analyses: their granuleAnalysis
+    # runs and the solver run that wrote the cloud
+    tCloud = sec["icoUncoupledKinematicParcelFoam"] + sec["granuleAnalysis"]
     check("cloud_vs_positions", abs(float(serial["packingDensity"])
-          - pos["packingDensity"]), "<", 1e-9, "", "",
+          - pos["packingDensity"]), "<", 1e-9, "", "%.2f" % (tCloud + tpos),
           "(|phi(cloud) - phi(positions file)|)")
     # Decomposed: 2 ranks, gathered on the master
     shutil.move(out, out + ".serial")
@@ -382,19 +392,23 @@ def cloud_case(work):
                     "-latestTime", "-noPlot"], case,
                    os.path.join(case, "log.granuleAnalysis.parallel"))
     if rc != 0 or not os.path.isdir(out):
-        check("parallel_vs_serial", 1, "<", 1e-9, "", "",
+        check("parallel_vs_serial", 1, "<", 1e-9, "", "%.2f" % tpar,
               "(parallel run failed: see log.granuleAnalysis.parallel)")
         return
     with open(os.path.join(out, "summary.csv")) as f:
         par = next(csv.DictReader(f))
     check("parallel_vs_serial_N", abs(float(par["nParticles"])
-          - float(serial["nParticles"])), "<", 0.5, "", "%.2f" % tpar)
+          - float(serial["nParticles"])), "<", 0.5, "",
+          "%.2f" % (tCloud + sec["decomposePar"] + tpar))
     check("parallel_vs_serial_phi", abs(float(par["packingDensity"])
-          - float(serial["packingDensity"])), "<", 1e-9, "", "",
+          - float(serial["packingDensity"])), "<", 1e-9, "",
+          "%.2f" % (tCloud + sec["decomposePar"] + tpar),
           "(|phi(2 ranks) - phi(serial)|)")
     check("parallel_vs_serial_core", abs(float(par["coreRadius"])
-          - float(serial["coreRadius"])) / D, "<", 0.05, "d", "")
-    report("cloudCase_runtime", time.time() - t0, "s")
+          - float(serial["coreRadius"])) / D, "<", 0.05, "d",
+          "%.2f" % (tCloud + sec["decomposePar"] + tpar))
+    tAll = time.time() - t0
+    report("cloudCase_runtime", tAll, "s", "%.2f" % tAll)
     cloud_function(work, float(serial["packingDensity"]))
     return case
 
@@ -433,7 +447,7 @@ def cloud_function(work, phiSerial):
     rc, tser = run(["granularCollisionDriver"], case,
                    os.path.join(case, "log.driver"))
     if rc != 0 or not os.path.isfile(dat):
-        check("cloudFunction_serial", 1, "<", 0.5, "", "",
+        check("cloudFunction_serial", 1, "<", 0.5, "", "%.2f" % tser,
               "(granularCollisionDriver failed: see %s/log.driver)" % case)
         return
     rows, phi = last_row()
@@ -448,7 +462,7 @@ def cloud_function(work, phiSerial):
     rc, tpar = run(["mpirun", "-np", "2", "granularCollisionDriver",
                     "-parallel"], case, os.path.join(case, "log.driver.par"))
     if rc != 0 or not os.path.isfile(dat):
-        check("cloudFunction_parallel", 1, "<", 0.5, "", "",
+        check("cloudFunction_parallel", 1, "<", 0.5, "", "%.2f" % tpar,
               "(parallel driver failed: see %s/log.driver.par)" % case)
         return
     rows, phi = last_row()
@@ -459,13 +473,13 @@ def cloud_function(work, phiSerial):
 def bad_input(work, cloud):
     def expect_fatal(name, cmd, cwd, pattern, outdir=None):
         log = os.path.join(cwd, "log.bad." + name)
-        rc, _ = run(cmd, cwd, log)
+        rc, sec = run(cmd, cwd, log)
         text = open(log).read()
         crashed = any(k in text for k in ("Segmentation", "sigSegv",
                                           "sigFpe", "core dumped"))
         ok = rc != 0 and pattern in text and not crashed and \
             (outdir is None or not os.path.exists(outdir))
-        check("badInput_" + name, 0 if ok else 1, "<", 0.5, "", "",
+        check("badInput_" + name, 0 if ok else 1, "<", 0.5, "", "%.2f" % sec,
               "(exit %d, message '%s'%s)" % (
                   rc, pattern, ", no output" if outdir else ""))
 
@@ -536,12 +550,13 @@ def main():
     state = {}
     for title, fn in sections:
         print(title, flush=True)
+        ts = time.time()
         try:
             value = fn()
         except (RuntimeError, OSError, StopIteration, KeyError) as e:
             # A section that cannot run is a failed check, not a traceback
             check(title.split(". ")[1].replace(" ", "_"), 1, "<", 0.5, "",
-                  "", "(error: %s)" % e)
+                  "%.1f" % (time.time() - ts), "(error: %s)" % e)
             continue
         if title.startswith("2."):
             state["tpDense"] = value
