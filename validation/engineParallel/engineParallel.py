@@ -65,6 +65,7 @@ def lattice(shift=0.0):
 
 COHESION_AREA = "current"   # --cohesionArea: the engine's eq. 9 area
 ROTATION = "free"           # --rotation: the engine's particle rotation
+ROLLING = ("none", None)    # --rollingResistance, --rollingFriction
 
 
 def make_case(d, steps, nProcs, shift=0.0):
@@ -89,8 +90,10 @@ def make_case(d, steps, nProcs, shift=0.0):
     # The pair law of the engine (its wall law keeps the present area) and
     # the rotation, where not the defaults
     extra = "".join("        %s    %s;\n" % kv for kv in
-                    (("cohesionArea", COHESION_AREA), ("rotation", ROTATION))
-                    if kv[1] not in ("current", "free"))
+                    (("cohesionArea", COHESION_AREA), ("rotation", ROTATION),
+                     ("rollingResistance", ROLLING[0]),
+                     ("rollingFriction", ROLLING[1]))
+                    if kv[1] not in ("current", "free", "none", None))
     if extra:
         head = "    granularCollisionCoeffs\n    {\n"
         assert head in s, "granularCollisionCoeffs not found in " + kcp
@@ -229,12 +232,20 @@ def main():
                     " overlap then travels with its records and halos)")
     ap.add_argument("--rotation", default="free", choices=["free", "none"],
                     help="the particles' rotation (none: translation only)")
+    ap.add_argument("--rollingResistance", default="none",
+                    choices=["none", "cohesion", "normal"],
+                    help="the engine's rolling resistance (a model extension;"
+                    " its torques on halo pairs are evaluated on both sides)")
+    ap.add_argument("--rollingFriction", type=float, default=0.3,
+                    help="mu_r of the rolling resistance")
     ap.add_argument("--prefix", default="engine",
                     help="name prefix of the checks")
     a = ap.parse_args()
-    global COHESION_AREA, ROTATION
+    global COHESION_AREA, ROTATION, ROLLING
     COHESION_AREA = a.cohesionArea
     ROTATION = a.rotation
+    if a.rollingResistance != "none":
+        ROLLING = (a.rollingResistance, repr(a.rollingFriction))
     os.makedirs(a.work, exist_ok=True)
     global res
     res = sgResults.Results(a.csv, append=a.append, value="%.6g",

@@ -191,7 +191,16 @@ Foam::GranularCollision<CloudType>::GranularCollision
         << ", drag share " << (dragConservative_ ? "conservative" : "stock")
         << ", rigid motion " << (dem_.holdsRigidMotion() ? "held" : "free")
         << ", wetness (eq. 16) "
-        << (coeffs_.wetnessImmersion() ? "immersion" : "cell") << endl;
+        << (coeffs_.wetnessImmersion() ? "immersion" : "cell")
+        << ", rolling resistance "
+        << contactLawCoeffs::rollingLoadNames[coeffs_.rollingResistance()];
+    if (coeffs_.rollingResistance() != rollingLoad::none)
+    {
+        Info<< " (rollingFriction " << coeffs_.rollingFriction()
+            << ", viscous below " << coeffs_.rollingViscousSpeed()
+            << " rad/s)";
+    }
+    Info<< endl;
 }
 
 

@@ -15,6 +15,13 @@
 // restitution and contact time errors exceed a few percent
 const Foam::scalar Foam::contactLawCoeffs::minResolutionSteps = 20;
 
+const Foam::Enum<Foam::rollingLoad> Foam::contactLawCoeffs::rollingLoadNames
+({
+    { rollingLoad::none, "none" },
+    { rollingLoad::cohesion, "cohesion" },
+    { rollingLoad::normal, "normal" },
+});
+
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -57,8 +64,46 @@ Foam::contactLawCoeffs::contactLawCoeffs(const dictionary& dict)
         (
             dict, "wetness", wordList{"cell", "immersion"}, "cell"
         ) == "immersion"
-    )
+    ),
+    rollingLoad_
+    (
+        sprayGranule::readEnumOrDefault
+        (
+            rollingLoadNames, dict, "rollingResistance", rollingLoad::none
+        )
+    ),
+    rollingFriction_(0),
+    rollingViscousSpeed_(100)
 {
+    if (rollingLoad_ == rollingLoad::none)
+    {
+        for (const char* key : {"rollingFriction", "rollingViscousSpeed"})
+        {
+            if (dict.found(key, keyType::LITERAL))
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Entry '" << key << "' in dictionary " << dict.name()
+                    << " needs a rolling resistance (rollingResistance"
+                    << " cohesion or normal); with rollingResistance none it"
+                    << " would be ignored" << nl << exit(FatalIOError);
+            }
+        }
+    }
+    else
+    {
+        rollingFriction_ = sprayGranule::readScalarInRange
+        (
+            dict, "rollingFriction", 0, false, 1, true,
+            "0 < rollingFriction <= 1 (the lever arm mu_r rBar of the"
+            " rolling resistance within the contact's radius)"
+        );
+        rollingViscousSpeed_ = sprayGranule::readScalarInRangeOrDefault
+        (
+            dict, "rollingViscousSpeed", 100, 0, false, GREAT, true,
+            "rollingViscousSpeed > 0 [rad/s]"
+        );
+    }
+
     if (omegaWet_ > omegaDry_)
     {
         WarningInFunction

@@ -42,6 +42,16 @@ Description
     under. Needs the engine (the depth is its linearised surface's) and the
     capillary force.
 
+    rollingResistance: a model extension (eq. 10 resists sliding only; a
+    bonded pair rolls round itself freely). none (the default, the paper's
+    law), or a torque against the pair's relative rolling with the limit
+    rollingFriction rBar L (contactLaws/rollingResistance.H), L the bond
+    (cohesion: eq. 9's force, none between particles without cohesion) or
+    the whole normal force (normal: LIGGGHTS' rolling_friction cdt).
+    Viscous below rollingViscousSpeed. rollingFriction and
+    rollingViscousSpeed are refused with rollingResistance none. Only the
+    granularCollision engine applies it, to particle pairs (not walls).
+
 Usage
     \verbatim
     granularContactCoeffs
@@ -56,6 +66,9 @@ Usage
         collisionResolutionSteps 50; // steps per contact time (optional)
         cohesionArea current;        // or maximum (optional)
         wetness     cell;            // or immersion (optional)
+        rollingResistance none;      // or cohesion, normal (optional)
+        rollingFriction   0.1;       // mu_r, with cohesion or normal
+        rollingViscousSpeed 100;     // [rad/s] (optional)
     }
     \endverbatim
 
@@ -71,6 +84,9 @@ Usage
         collisionResolutionSteps | steps per contact, 1..1e6   | no  | 50
         cohesionArea | current or maximum (above)             | no  | current
         wetness     | cell or immersion (above)                | no  | cell
+        rollingResistance | none, cohesion or normal (above)   | no  | none
+        rollingFriction | mu_r, 0 < mu_r <= 1 (not with none)  | with cohesion, normal |
+        rollingViscousSpeed | [rad/s], > 0 (not with none)     | no  | 100
     \endtable
 
 SourceFiles
@@ -82,12 +98,22 @@ SourceFiles
 #define contactLawCoeffs_H
 
 #include "dictionary.H"
+#include "Enum.H"
 #include "contactLaw.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
+
+//- The load L of the rolling resistance's limit mu_r rBar L
+enum class rollingLoad
+{
+    none,
+    cohesion,
+    normal
+};
+
 
 /*---------------------------------------------------------------------------*\
                       Class contactLawCoeffs Declaration
@@ -129,8 +155,20 @@ class contactLawCoeffs
         //  immersion) instead of the cell's alpha
         bool wetnessImmersion_;
 
+        //- The load of the rolling resistance (rollingResistance)
+        rollingLoad rollingLoad_;
+
+        //- mu_r of the rolling resistance [-]
+        scalar rollingFriction_;
+
+        //- Relative rolling speed below which it is viscous [1/s]
+        scalar rollingViscousSpeed_;
+
 
 public:
+
+    //- The choices of rollingResistance
+    static const Enum<rollingLoad> rollingLoadNames;
 
     //- Fewer steps per contact than this under-resolve the contact
     static const scalar minResolutionSteps;
@@ -179,6 +217,24 @@ public:
         bool wetnessImmersion() const
         {
             return wetnessImmersion_;
+        }
+
+        //- The rolling resistance's load (rollingLoad::none: off)
+        rollingLoad rollingResistance() const
+        {
+            return rollingLoad_;
+        }
+
+        //- mu_r [-] (0 without rolling resistance)
+        scalar rollingFriction() const
+        {
+            return rollingFriction_;
+        }
+
+        //- The rolling resistance's viscous speed [1/s]
+        scalar rollingViscousSpeed() const
+        {
+            return rollingViscousSpeed_;
         }
 
         //- Ebar = E/(1 - nu^2) of eq. 7 [Pa]

@@ -78,6 +78,7 @@ Foam::demIntegrator::demIntegrator
             dict, "rotation", wordList({"free", "none"}), "free"
         ) == "free"
     ),
+    rolling_(coeffs.rollingResistance() != rollingLoad::none),
     vnMax_(0),
     vParticleMax_(0),
     dampingRateMax_(0),
@@ -90,6 +91,15 @@ Foam::demIntegrator::demIntegrator
             << "Entry 'rigidMotion' = held in dictionary " << dict.name()
             << " needs 'walls none': the walls' forces on the particles"
             << " would be given back" << exit(FatalIOError);
+    }
+    if (rolling_ && !rotation_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'rotation' = none in dictionary " << dict.name()
+            << " leaves nothing to resist for 'rollingResistance' "
+            << contactLawCoeffs::rollingLoadNames[coeffs.rollingResistance()]
+            << ": use rotation free or rollingResistance none"
+            << exit(FatalIOError);
     }
     if (maxSubSteps_ < minSubSteps_)
     {
@@ -117,6 +127,7 @@ Foam::demIntegrator::demIntegrator
     dampingResolutionSteps_(d.dampingResolutionSteps_),
     holdRigidMotion_(d.holdRigidMotion_),
     rotation_(d.rotation_),
+    rolling_(d.rolling_),
     vnMax_(d.vnMax_),
     vParticleMax_(0),
     dampingRateMax_(0),
@@ -322,6 +333,10 @@ Foam::demIntegrator::stepReport Foam::demIntegrator::integrate
         // The stored energy at the end of the step for the next choice
         nContacts =
             evaluateForces(h, last && !adaptive, adaptive, 2*hContact);
+        if (rolling_)
+        {
+            addRollingTorques(h);
+        }
 
         if (bodyActive_)
         {

@@ -172,6 +172,9 @@ private:
         //  cannot be undone by rolling)
         bool rotation_;
 
+        //- Does a rolling resistance act (contactLawCoeffs)?
+        bool rolling_;
+
         //- The own particles the fluid forces act on (the hold's set)
         DynamicList<bool> inLiquid_;
 
@@ -291,6 +294,22 @@ private:
             const bool adaptive,
             const scalar reach
         );
+
+        //- The rolling resistance's torque on I of the listed pair (I, J)
+        //  at the current state (zero apart) [N m]
+        vector rollingTorque
+        (
+            const label I,
+            const label J,
+            const pairHistory& hist,
+            const scalar dt
+        ) const;
+
+        //- Add the rolling resistance's torques (contactLawCoeffs'
+        //  rollingResistance) of every touching listed pair to T: a pass
+        //  after evaluateForces, so that the paper's law costs nothing for
+        //  it
+        void addRollingTorques(const scalar dt);
 
         //- The half-kick of every own particle's velocity by h/2 with the
         //  liquid body's motion implicit: the particles' drag towards the

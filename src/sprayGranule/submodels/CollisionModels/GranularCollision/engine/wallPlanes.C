@@ -152,6 +152,22 @@ Foam::wallPlanes::wallPlanes(const polyMesh& mesh, const dictionary& dict)
     );
     stepsPtr_.reset(new subCycleChoice(coeffsPtr_()));
 
+    // Without wallCoeffs the walls share the pairs' dictionary, whose
+    // rolling resistance is the pairs'; in wallCoeffs it would be ignored
+    if
+    (
+        dict.found("wallCoeffs")
+     && coeffsPtr_().rollingResistance() != rollingLoad::none
+    )
+    {
+        const dictionary& wd = dict.subDict("wallCoeffs");
+        FatalIOErrorInFunction(wd)
+            << "Entry 'rollingResistance' in dictionary " << wd.name()
+            << " is not applied at walls: the rolling resistance acts"
+            << " between particles only (set it in " << dict.name() << ")"
+            << exit(FatalIOError);
+    }
+
     findPlanes(mesh, dict);
 }
 

@@ -26,7 +26,7 @@ Foam::GranularContact<CloudType>::GranularContact
     // What only the granularCollision engine has: the overlap history of
     // cohesionArea maximum (the stock collision records hold one vector per
     // pair, the tangential history) and each particle's capillary depth
-    // (wetness immersion)
+    // (wetness immersion), and the rolling resistance
     const auto refuse = [this](const char* entry, const char* reason)
     {
         FatalIOErrorInFunction(this->coeffDict())
@@ -51,6 +51,15 @@ Foam::GranularContact<CloudType>::GranularContact
             "wetness immersion",
             "has each particle's capillary depth; the pairCollision path"
             " supports wetness cell only"
+        );
+    }
+    if (coeffs_.rollingResistance() != rollingLoad::none)
+    {
+        refuse
+        (
+            "rollingResistance",
+            "applies the rolling torque; the pairCollision path supports"
+            " rollingResistance none only"
         );
     }
 }

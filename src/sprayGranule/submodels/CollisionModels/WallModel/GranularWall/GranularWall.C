@@ -76,7 +76,18 @@ Foam::GranularWall<CloudType>::GranularWall
     WallModel<CloudType>(dict, cloud, typeName),
     coeffs_(this->coeffDict()),
     steps_(coeffs_)
-{}
+{
+    // The rolling resistance is a particle-pair torque of the
+    // granularCollision engine; a wall would ignore it
+    if (coeffs_.rollingResistance() != rollingLoad::none)
+    {
+        FatalIOErrorInFunction(this->coeffDict())
+            << "Entry 'rollingResistance' in dictionary "
+            << this->coeffDict().name() << " is not applied at walls:"
+            << " granularWall supports rollingResistance none only"
+            << exit(FatalIOError);
+    }
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
