@@ -81,7 +81,7 @@ rsCompare() {
     local name="$1" a="$2" b="$3" t="$4" tolX="$5" tolXi="$6" tolMiss="${7:-0.5}" tb="$4"
     local out ok=0
     out=$(python3 compareStates.py "$a" "$b" "$t" --timeB "$tb") \
-        || { sgVerdict "$name" 0 "compareStates.py failed"; return 1; }
+        || { sgVerdict -runtime "${RS_RUNTIME:-}" "$name" 0 "compareStates.py failed"; return 1; }
     get() { awk -v k="$1" '$1==k {print $2}' <<< "$out"; }
     local dx dxi miss recs n rt="${RS_RUNTIME:-}"
     dx=$(get dx_over_d); dxi=$(get dxi_rel); miss=$(get recordsMissing); recs=$(get recordsA)
@@ -137,6 +137,12 @@ rsTimed() {
     return $rc
 }
 
+# rsAddSince START: add the wall time [s] since START (date +%s.%N) to
+# RS_RUNTIME
+rsAddSince() {
+    RS_RUNTIME=$(python3 -c "print(round(${RS_RUNTIME:-0} + $(date +%s.%N) - $1, 1))")
+}
+
 # rsStockInfo [MODEL]: with RS_STOCK_INFO set (Allrun), the reason the stock
 # pairCollision path's comparisons are INFO, not targets; nothing otherwise
 # or for the engine
@@ -145,9 +151,14 @@ rsStockInfo() {
 }
 
 # rsSuite WORK N1 N2 END: every restart path, stopped at step N1 and compared
-# at step N2 (END: an endTime between steps N2 and N2 + 1); PASS/FAIL lines
+# at step N2 (END: an endTime between steps N2 and N2 + 1); PASS/FAIL lines.
+# Every row's runtime_s: the wall time of the runs it judges (the
+# uninterrupted run and its continuation; for a check of a reconstructed,
+# decomposed or killed case, the run it comes from and the utility or run
+# that made it)
 rsSuite() {
-    local w="$1" n1="$2" n2="$3" end="$4" st=0 t1 t2
+    local w="$1" n1="$2" n2="$3" end="$4" st=0 t1 t2 s0
+    local -A tU    # each uninterrupted serial run's wall time [s]
 
     # 1. Serial, both DEM paths: uninterrupted and restarted. The engine
     # runs cohesionArea maximum (each contact's largest
@@ -169,14 +180,15 @@ rsSuite() {
                 subModels.granularCollisionCoeffs.cohesionArea current
         fi
         rsTimed rsRun "$w/serial_$m" 1 log.sprayGranuleFoam
+        tU[$m]=$RS_RUNTIME
         t1=$(rsTimeOfStep "$w/serial_$m" "$n1"); t2=$(rsTimeOfStep "$w/serial_$m" "$n2")
-        [ -n "$t1" ] && [ -n "$t2" ] || { sgVerdict serial_$m 0 "no time directory at steps $n1/$n2"; st=1; continue; }
+        [ -n "$t1" ] && [ -n "$t2" ] || { sgVerdict -runtime "$RS_RUNTIME" serial_$m 0 "no time directory at steps $n1/$n2"; st=1; continue; }
         rsFork "$w/serial_$m" "$w/serial_${m}_restart" "$t1"
         rsTimed rsRun "$w/serial_${m}_restart" 1 log.sprayGranuleFoam
         # the adaptive sub-steps (the tutorial's) keep no sub-cycle memory
         if [ "$m" != granularCollisionCurrentArea ]; then
             grep -q "restarted the sub-cycle memory" "$w/serial_${m}_restart/log.sprayGranuleFoam"
-            sgVerdict serial_${m}_memory $(( $? == 0 )) "the restart read the sub-cycle memory back" || st=1
+            sgVerdict -runtime "$RS_RUNTIME" serial_${m}_memory $(( $? == 0 )) "the restart read the sub-cycle memory back" || st=1
         fi
         RS_INFO="$(rsStockInfo $m)" rsCompare "restart_serial_$m" "$w/serial_$m" "$w/serial_${m}_restart" "$t2" 1e-10 1e-8 \
             || st=1
@@ -189,6 +201,7 @@ rsSuite() {
     rsCase "$p" pairCollision 5 "$end"
     (cd "$p" && decomposePar > log.decomposePar 2>&1)
     rsTimed rsRun "$p" 2 log.sprayGranuleFoam
+    local tPar=$RS_RUNTIME
     rsFork "$p" "$p"_restart "$t1"
     rsTimed rsRun "$p"_restart 2 log.sprayGranuleFoam
     # Same decomposition, but the round-off of the stock path's first
@@ -204,17 +217,19 @@ rsSuite() {
     # (positions) and four times (histories).
     local t0 ref refX refXi refMiss refRecs
     t0=$(rsTimeOfStep "$p" 5)
+    RS_RUNTIME=$(python3 -c "print(${tU[pairCollision]:-0} + $tPar)"); s0=$(date +%s.%N)
     ref=$(python3 compareStates.py "$w/serial_pairCollision" "$p" "$t2" --match "$t0")
+    rsAddSince "$s0"
     refX=$(awk '$1=="dx_over_d"{print $2}' <<< "$ref")
     refXi=$(awk '$1=="dxi_rel"{print $2}' <<< "$ref")
     refMiss=$(awk '$1=="recordsMissing"{print $2}' <<< "$ref")
     refRecs=$(awk '$1=="recordsA"{print $2}' <<< "$ref")
     local why="the reference spread of the paths that change the decomposition"
-    sgInfo -unit d uninterrupted_serialVsParallel_positions "$refX" \
+    sgInfo -unit d -runtime "$RS_RUNTIME" uninterrupted_serialVsParallel_positions "$refX" \
         "$refX max |dx|/d, uninterrupted serial vs 2 ranks at t2" "$why"
-    sgInfo uninterrupted_serialVsParallel_tangentialHistory "$refXi" \
+    sgInfo -runtime "$RS_RUNTIME" uninterrupted_serialVsParallel_tangentialHistory "$refXi" \
         "$refXi max |dxi|/max|xi|, uninterrupted serial vs 2 ranks at t2" "$why"
-    sgInfo uninterrupted_serialVsParallel_recordsMissing "$refMiss" \
+    sgInfo -runtime "$RS_RUNTIME" uninterrupted_serialVsParallel_recordsMissing "$refMiss" \
         "$refMiss of $refRecs records on one side only, uninterrupted serial vs 2 ranks at t2" "$why"
     local tolX tolXi tolMiss
     # The histories' maximum is set by a few sliding contacts and jumps
@@ -229,20 +244,26 @@ rsSuite() {
     local r="$w/reconstructed"
     rsFork "$p" "$r" "$t1"
     cp -r "$r" "$r"_plain
+    RS_RUNTIME=$tPar; s0=$(date +%s.%N)
     (cd "$r"_plain && reconstructPar -time "$t1" > log.reconstructPar 2>&1 && rm -rf processor*)
+    rsAddSince "$s0"
     local nDefault
     nDefault=$(rsRecordFields "$r"_plain/"$t1")
-    sgInfo reconstructPar_default_recordFields "$nDefault" \
+    sgInfo -runtime "$RS_RUNTIME" reconstructPar_default_recordFields "$nDefault" \
         "$nDefault of 7 collisionRecords* fields reconstructed by plain reconstructPar" \
         "v1912 skips the ASCII labelFieldField/vectorFieldField ones: bin/sgReconstructPar"
     # ... and the restart from it stops (not silently without histories)
+    s0=$(date +%s.%N)
     (cd "$r"_plain && timeout 120 sprayGranuleFoam > log.sprayGranuleFoam 2>&1)
-    sgExpectFatal reconstructPar_plain_restartRefused "$r"_plain/log.sprayGranuleFoam \
+    rsAddSince "$s0"
+    SG_RUNTIME=$RS_RUNTIME sgExpectFatal reconstructPar_plain_restartRefused "$r"_plain/log.sprayGranuleFoam \
         "cannot find file" "collisionRecords" || st=1
+    RS_RUNTIME=$tPar; s0=$(date +%s.%N)
     (cd "$r" && "$SPRAYGRANULE_DIR"/bin/sgReconstructPar -time "$t1" > log.reconstructPar 2>&1)
+    rsAddSince "$s0"
     local nFixed
     nFixed=$(rsRecordFields "$r/$t1")
-    sgCheck -target 7 reconstructPar_sg_recordFields "$nFixed" ">" 6.5 \
+    sgCheck -target 7 -runtime "$RS_RUNTIME" reconstructPar_sg_recordFields "$nFixed" ">" 6.5 \
         "collisionRecords* fields after bin/sgReconstructPar (of 7)" || st=1
     rsCompare reconstructed_t1 "$p" "$r" "$t1" 1 1e-15 || st=1
     # 2 ranks -> serial, against the uninterrupted 2 ranks
@@ -256,8 +277,10 @@ rsSuite() {
     # -copyUniform: by default decomposePar links processor*/<t>/uniform to
     # the serial <t>/uniform (the sub-cycle memory and uniform/time live
     # there), so the processor folders would not stand on their own
+    RS_RUNTIME=${tU[pairCollision]:-0}; s0=$(date +%s.%N)
     (cd "$s" && decomposePar -copyUniform -time "$t1" > log.decomposePar 2>&1)
-    sgCheck -target 7 decomposePar_recordFields "$(rsRecordFields "$s/processor0/$t1")" ">" 6.5 \
+    rsAddSince "$s0"
+    sgCheck -target 7 -runtime "$RS_RUNTIME" decomposePar_recordFields "$(rsRecordFields "$s/processor0/$t1")" ">" 6.5 \
         "collisionRecords* fields decomposed (of 7)" || st=1
     rm -rf "$s/$t1"     # the run must read the processor folders only
     rsContinue "$s" 2
@@ -277,61 +300,75 @@ num = r"[-+0-9.eE]+"
 body = re.sub(r"\((%s) (%s) (%s)\)" % (num, num, num), "(0 0 0)", s[i:])
 open(f, "w").write(s[:i] + body)
 PY
+    RS_RUNTIME=${tU[granularCollision]:-0}; s0=$(date +%s.%N)
     rsRun "$z" 1 log.sprayGranuleFoam
     # (its own lines and rows aside: they are the object of this check)
     SG_RESULTS= RS_INFO= rsCompare restart_zeroedHistories "$w/serial_granularCollision" "$z" "$t2" 1e-10 1e-8 \
         > "$w/zeroed.txt"
     local caught=$?
-    sgVerdict sensitivity_zeroedHistories $(( caught != 0 )) \
+    rsAddSince "$s0"
+    sgVerdict -runtime "$RS_RUNTIME" sensitivity_zeroedHistories $(( caught != 0 )) \
         "a restart with the histories zeroed fails the check ($(grep positions "$w/zeroed.txt" | sed 's/.*: //'))" \
         || st=1
     # The figures it missed by (rows without a target)
     local zx zxi
     read -r zx zxi < <(python3 compareStates.py "$w/serial_granularCollision" "$z" "$t2" \
         | awk '$1=="dx_over_d"{x=$2} $1=="dxi_rel"{xi=$2} END{print x, xi}')
-    sgRow sensitivity_zeroedHistories_positions "$zx" "" d
-    sgRow sensitivity_zeroedHistories_tangentialHistory "$zxi" "" -
+    sgRow sensitivity_zeroedHistories_positions "$zx" "" d "$RS_RUNTIME"
+    sgRow sensitivity_zeroedHistories_tangentialHistory "$zxi" "" - "$RS_RUNTIME"
 
     # 5. Killed while writing
-    rsKill "$w" "$w/serial_granularCollision" "$t2" || st=1
+    rsKill "$w" "$w/serial_granularCollision" "$t2" "${tU[granularCollision]:-0}" || st=1
     return $st
 }
 
-# rsKill WORK REFERENCE T2: kill -9 the engine run while it writes, then
-# check the previous time, the refusal, the clean-up and the restart
+# rsKill WORK REFERENCE T2 [REFTIME]: kill -9 the engine run while it
+# writes, then check the previous time, the refusal, the clean-up and the
+# restart. Each row's runtime_s: the wall time of the steps up to its check
+# (the killed run, the refused start, the clean-up, the restart), the
+# restart's comparison also REFTIME (the reference run's wall time)
 rsKill() {
-    local w="$1" ref="$2" t2="$3" k="$1/killed" st=0
+    local w="$1" ref="$2" t2="$3" k="$1/killed" st=0 s0
     rsFork "$ref" "$k" 0
     rm -rf "$k"/0.[0-9]* "$k"/[1-9]*
     # every step written: more writes to hit
     sgSet "$k" system/controlDict writeInterval 1
     local out
+    RS_RUNTIME=0; s0=$(date +%s.%N)
     out=$(python3 killDuringWrite.py "$k" --min-complete 2 --timeout 600)
+    rsAddSince "$s0"
     echo "$out" > "$w/killed.txt"
     get() { awk -v k="$1" '$1==k {print $2}' <<< "$out"; }
     local killedAt prev
     killedAt=$(get killedAt); prev=$(get previous)
     if [ "$killedAt" = none ] || [ -z "$killedAt" ] || [ "$(get killedComplete)" = 1 ]; then
-        sgVerdict killDuringWrite 0 "the solver was not caught while writing ($out)"; return 1
+        sgVerdict -runtime "$RS_RUNTIME" killDuringWrite 0 "the solver was not caught while writing ($out)"; return 1
     fi
-    sgVerdict killDuringWrite 1 "killed (SIGKILL) while writing $killedAt: $(get filesInKilled) files there (uniform/time written: $(get hadUniformTime)), previous complete time $prev"
+    sgVerdict -runtime "$RS_RUNTIME" killDuringWrite 1 "killed (SIGKILL) while writing $killedAt: $(get filesInKilled) files there (uniform/time written: $(get hadUniformTime)), previous complete time $prev"
     # The previous directory holds what a complete one holds
     local nRef nPrev
     nRef=$(cd "$ref/$(rsTimeOfStep "$ref" 5)" && find . -type f | wc -l)
     nPrev=$(cd "$k/$prev" && find . -type f | wc -l)
-    sgCheck killDuringWrite_previousIntact "$(( nRef - nPrev ))" "<" 0.5 "files missing in $prev against a complete time directory ($nRef)" || st=1
+    sgCheck -runtime "$RS_RUNTIME" killDuringWrite_previousIntact "$(( nRef - nPrev ))" "<" 0.5 "files missing in $prev against a complete time directory ($nRef)" || st=1
     # The solver refuses the incomplete directory (startFrom latestTime)
+    s0=$(date +%s.%N)
     (cd "$k" && timeout 120 sprayGranuleFoam > log.refused 2>&1)
-    sgExpectFatal killDuringWrite_refused "$k/log.refused" "is incomplete" "uniform/writeComplete" "sgCleanIncompleteTimes" || st=1
+    rsAddSince "$s0"
+    SG_RUNTIME=$RS_RUNTIME sgExpectFatal killDuringWrite_refused "$k/log.refused" "is incomplete" "uniform/writeComplete" "sgCleanIncompleteTimes" || st=1
     # Clean-up, then the restart from the latest complete time
     local clean
+    s0=$(date +%s.%N)
     clean=$("$SPRAYGRANULE_DIR"/bin/sgCleanIncompleteTimes "$k" | tail -1)
+    rsAddSince "$s0"
     if [ "$clean" = "latest complete: $prev" ]; then
-        sgVerdict killDuringWrite_clean 1 "sgCleanIncompleteTimes moved $killedAt aside, $clean"
+        sgVerdict -runtime "$RS_RUNTIME" killDuringWrite_clean 1 "sgCleanIncompleteTimes moved $killedAt aside, $clean"
     else
-        sgVerdict killDuringWrite_clean 0 "$clean (expected $prev)"; st=1
+        sgVerdict -runtime "$RS_RUNTIME" killDuringWrite_clean 0 "$clean (expected $prev)"; st=1
     fi
+    s0=$(date +%s.%N)
     (cd "$k" && timeout 600 sprayGranuleFoam > log.sprayGranuleFoam 2>&1)
+    rsAddSince "$s0"
+    RS_RUNTIME=$(python3 -c "print(round($RS_RUNTIME + ${4:-0}, 1))")
     rsCompare restart_afterKill "$ref" "$k" "$t2" 1e-10 1e-8 || st=1
     return $st
 }
