@@ -57,11 +57,12 @@ def main():
     res.info("variantsTried", n, "%d variants of %d keywords: %d FatalError naming keyword and file, "
              "%d accepted as valid; %d s" % (n, len(keywords), out["fatalNamed"], out["accepted"], a.runtime),
              "the fuzz's size", unit="count", runtime=a.runtime)
-    res.row("keywordsCovered", len(keywords), "", "count", "")
-    res.row("endedFatalNamed", out["fatalNamed"], "", "count", "")
-    res.row("endedAcceptedValid", out["accepted"] - wrongAcc, "", "count", "")
+    # the counts over all variants: the fuzz's wall time, as variantsTried
+    res.row("keywordsCovered", len(keywords), "", "count", a.runtime)
+    res.row("endedFatalNamed", out["fatalNamed"], "", "count", a.runtime)
+    res.row("endedAcceptedValid", out["accepted"] - wrongAcc, "", "count", a.runtime)
     for name, v, what in checks:
-        res.check(name, v, "==", 0, target=0, unit="count", runtime="",
+        res.check(name, v, "==", 0, target=0, unit="count", runtime=a.runtime,
                   text="%d of %d variants %s (required 0)" % (v, n, what))
     for r in rows:
         if r["ok"] != "1":
