@@ -167,19 +167,22 @@ PY
 # is 4 cells wide) a particle in the gas must see a negative depth and one in
 # the liquid a positive one, for each depth method: the liquid-frame drag and
 # eq. 16's wetness read the sign as out or in. One PASS/FAIL line and CSV row
-# per method; returns 1 on a failure.
+# per method (its run time: the case's set-up and the driver's run, s);
+# returns 1 on a failure.
 capPhaseChecks() {
-    local work="$1" csv="$2" m c z0 signs ok rc=0
+    local work="$1" csv="$2" m c z0 signs ok rc=0 t0 rt
     for m in distance linear interpolated; do
         c="$work/phases_$m"
+        t0=$(date +%s.%N)
         z0=$(capCase "$c" smooth 0.5 60 0.45 $m 1e-5 1e-5) \
             && (cd "$c" && capillaryForceDriver -mode phases -z0 "$z0" \
                 -diameter "$(python3 -c "print(2*$capR)")" -output out.csv \
                 > log.capillaryForceDriver 2>&1)
+        rt=$(python3 -c "print(round($(date +%s.%N) - $t0, 3))")
         signs=$(awk -F, 'NR > 1 { printf "%s:%s ", $1, ($3 < 0 ? "out" : "in") }' \
             "$c/out.csv" 2>/dev/null)
         ok=0; [ "$signs" = "gas:out liquid:in " ] && ok=1
-        sgVerdict -csv "$csv" "farPhaseSign_$m" $ok \
+        sgVerdict -csv "$csv" -runtime "$rt" "farPhaseSign_$m" $ok \
             "depth sign far from the surface: ${signs:-none}" || rc=1
     done
     return $rc
