@@ -49,7 +49,9 @@ for c in "$base" "$work"/serial[0-9]* "$work"/parallel[0-9]*; do
     [ -d "$c" ] || continue
     [ "$(cat "$c/done")" = 0 ] || ok=0
 done
-sgVerdict parallelGranule_runsEnded $ok "every serial and 2-rank run ended normally ($rounds of each)" || status=1
+# its run time: the solver wall times of all the runs
+sgVerdict -runtime "$(python3 -c "print('%.6g' % sum(float(x) for x in '$walls_s $walls_p'.split()))")" \
+    parallelGranule_runsEnded $ok "every serial and 2-rank run ended normally ($rounds of each)" || status=1
 
 best_s=$(python3 -c "print(min(float(x) for x in '$walls_s'.split()))")
 best_p=$(python3 -c "print(min(float(x) for x in '$walls_p'.split()))")
@@ -60,13 +62,15 @@ what="$(printf %.3g "$speedup"): fastest serial / fastest 2-rank solver wall tim
 if [ -n "${SPEEDUP_TARGET:-}" ]; then
     sgCheck -runtime "$best_s" parallelGranule_speedup "$speedup" ">=" "$SPEEDUP_TARGET" "${what#*: }" || status=1
 else
-    sgInfo parallelGranule_speedup "$speedup" "$what" "a benchmark on the test granule: the target is on the full one (Allrun)"
+    sgInfo -runtime "$best_s" parallelGranule_speedup "$speedup" "$what" "a benchmark on the test granule: the target is on the full one (Allrun)"
 fi
 
 # the same result on both paths: the engine on 2 ranks follows serial to
 # round-off, which the granule's collapse amplifies (validation/granuleCase)
+# (its run time: the solver wall times of the two runs compared)
 a=$(sgPackingDensity "$base/log.granuleAnalysis")
 b=$(sgPackingDensity "$work/parallel1/log.granuleAnalysis")
-sgCheck parallelGranule_packingVsSerial "$(python3 -c "print(abs(${a:-nan} - ${b:-nan}))")" "<=" 0.03 \
+sgCheck -runtime "$(python3 -c "print('%.6g' % ($(cat "$base/runtime") + $(cat "$work/parallel1/runtime")))")" \
+    parallelGranule_packingVsSerial "$(python3 -c "print(abs(${a:-nan} - ${b:-nan}))")" "<=" 0.03 \
     "|packing density at the end, 2 ranks - serial| ($a, $b)" || status=1
 exit $status
