@@ -98,6 +98,13 @@ def setup_engine_walls(case):
     foam_dict(case, KCP, "-entry", gc + ".rigidMotion", "-set", "free")
 
 
+def setup_rolling(case):
+    """The engine's rolling resistance on (a model extension)"""
+    gc = "subModels.granularCollisionCoeffs"
+    foam_dict(case, KCP, "-entry", gc + ".rollingResistance", "-set", "cohesion")
+    foam_dict(case, KCP, "-entry", gc + ".rollingFriction", "-set", "0.1")
+
+
 def setup_surface_temperature(case):
     ev = "constant/evaporationProperties"
     foam_dict(case, ev, "-entry", "diffusionControlledCoeffs.cSurface", "-remove")
@@ -115,6 +122,7 @@ SETUPS = {
     "pair": setup_pair,
     "pairWall": setup_pair_wall,
     "engineWalls": setup_engine_walls,
+    "rolling": setup_rolling,
     "surfaceTemperature": setup_surface_temperature,
 }
 
