@@ -119,6 +119,18 @@ def main():
             res.check("fig5_ratio0MinusRatio1_wo%d" % wo, a["packing"] - b["packing"], ">", 2 * scatter,
                       "packing of ratio 0 - ratio 1 at sigma0 (target: twice the paper's-law study's seed"
                       " scatter %.3g)" % scatter, runtime=a["runtime"] + b["runtime"])
+    # fig. 5's series at omega_o = 150: the slope over the four ratios, as
+    # paperStudies' slopePackingVsRatio_wo150 (and the same target)
+    series = [get(roll, 150, r) for r in (0, 0.1, 0.5, 1)]
+    if all(series):
+        xs, ys = [g["ratio"] for g in series], [g["packing"] for g in series]
+        mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+        slope = (sum((x - mx) * (y - my) for x, y in zip(xs, ys))
+                 / sum((x - mx) ** 2 for x in xs))
+        res.check("fig5_slopePackingVsRatio_wo150", slope, "<", -2 * scatter,
+                  "per unit ratio over 0 / 0.1 / 0.5 / 1 (%s; target: 2 seed scatters %.3g over the ratios, as"
+                  " paperStudies' slopePackingVsRatio_wo150)" % (" / ".join("%.3f" % y for y in ys), 2 * scatter),
+                  runtime=sum(g["runtime"] for g in series))
     for wo, r, core in ((50, 0, False), (150, 0, False), (50, 1, True), (150, 1, True),
                         (350, 0, True), (350, 1, True)):
         g = get(roll, wo, r)
